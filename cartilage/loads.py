@@ -1,0 +1,171 @@
+"""Non-decreasing load histories F(t) and their Volterra images K F(t).
+
+The paper assumes a non-decreasing load so that the contact zone only grows
+(``monotone``); the integral identities of Section 3 and the zero-order solution
+rely on it. Every load here is piecewise linear in t, which covers the step,
+the ramp-and-hold and any tabulated history, and makes
+
+    K F(t) = F(t) + chi * int_0^t F(tau) dtau                            (Operator)
+
+piecewise quadratic: it and its inverse are evaluated in closed form.
+
+A step load is applied at ``t = 0``: ``F(0) = F0``, so ``K F(0) = F0`` and the
+contact zone has a finite size from the start.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = ["PiecewiseLinearLoad", "StepLoad", "RampLoad", "TabulatedLoad"]
+
+
+class PiecewiseLinearLoad:
+    """A non-negative, non-decreasing, piecewise-linear load F(t), t >= 0.
+
+    Parameters
+    ----------
+    t, F : array_like
+        Nodes ``0 = t[0] < t[1] < ...`` and the values of F there; F is linear
+        between nodes.
+    tail_slope : float
+        Slope of F after the last node. ``None`` means F is defined only up to
+        ``t[-1]`` and evaluating it later raises ``ValueError``.
+    """
+
+    def __init__(self, t, F, tail_slope: float | None = 0.0):
+        t = np.atleast_1d(np.asarray(t, dtype=float))
+        F = np.atleast_1d(np.asarray(F, dtype=float))
+        if t.ndim != 1 or t.shape != F.shape:
+            raise ValueError(f"t and F must be 1-D arrays of equal length, got shapes {t.shape} and {F.shape}")
+        if not (np.all(np.isfinite(t)) and np.all(np.isfinite(F))):
+            raise ValueError("t and F must be finite")
+        if t[0] != 0.0:
+            raise ValueError(f"the load history must start at t = 0, got t[0] = {t[0]!r}")
+        steps = np.diff(t)
+        if np.any(steps <= 0):
+            i = int(np.argmax(steps <= 0)) + 1
+            raise ValueError(f"load times must be strictly increasing: t[{i}] = {t[i]!r} <= t[{i - 1}] = {t[i - 1]!r}")
+        if np.any(F < 0):
+            i = int(np.argmax(F < 0))
+            raise ValueError(f"a load must be non-negative (F >= 0): F(t={t[i]!r}) = {F[i]!r}")
+        if np.any(np.diff(F) < 0):
+            i = int(np.argmax(np.diff(F) < 0)) + 1
+            raise ValueError(
+                f"the load must be non-decreasing (monotone): F decreases at t = {t[i]!r} "
+                f"(F = {F[i - 1]!r} before, {F[i]!r} there); the model assumes a growing contact zone"
+            )
+        if tail_slope is not None and not (np.isfinite(tail_slope) and tail_slope >= 0):
+            raise ValueError(f"tail_slope = {tail_slope!r} must be finite and >= 0 (a non-decreasing load)")
+        self.t_nodes = t
+        self.F_nodes = F
+        self.tail_slope = tail_slope
+        self.t_end = np.inf if tail_slope is not None else float(t[-1])
+        self._slopes = np.append(np.diff(F) / steps, 0.0 if tail_slope is None else tail_slope)
+        # int_0^{t_i} F, exact for the piecewise-linear F
+        self._int_nodes = np.concatenate(([0.0], np.cumsum(0.5 * steps * (F[:-1] + F[1:]))))
+
+    @property
+    def breakpoints(self) -> np.ndarray:
+        """Times after 0 where dF/dt jumps; K F is smooth between them."""
+        return self.t_nodes[1:]
+
+    def _segment(self, t):
+        t = np.asarray(t, dtype=float)
+        if np.any(~np.isfinite(t)) or np.any(t < 0):
+            raise ValueError("load times must be finite and >= 0")
+        if np.any(t > self.t_end):
+            raise ValueError(
+                f"t = {float(np.max(t))!r} is beyond the end of the tabulated load (t <= {self.t_end!r})"
+            )
+        i = np.clip(np.searchsorted(self.t_nodes, t, side="right") - 1, 0, self.t_nodes.size - 1)
+        return t, i, t - self.t_nodes[i]
+
+    def __call__(self, t):
+        """F(t)."""
+        t, i, u = self._segment(t)
+        return self.F_nodes[i] + self._slopes[i] * u
+
+    def integral(self, t):
+        """int_0^t F(tau) dtau, exact."""
+        t, i, u = self._segment(t)
+        return self._int_nodes[i] + self.F_nodes[i] * u + 0.5 * self._slopes[i] * u * u
+
+    def K(self, t, chi: float):
+        """K F(t) = F(t) + chi int_0^t F (``Operator``), exact."""
+        return self(t) + chi * self.integral(t)
+
+    def dK(self, t, chi: float):
+        """d/dt K F(t) = F'(t) + chi F(t), right derivative at the nodes."""
+        t, i, u = self._segment(t)
+        return self._slopes[i] + chi * (self.F_nodes[i] + self._slopes[i] * u)
+
+    def K_inverse(self, y, chi: float):
+        """The earliest t with K F(t) >= y, exact; ``inf`` if K F never reaches y.
+
+        This is the critical time t_* of ``F_t_ast``: the moment when the
+        growing zero-order contact zone reaches a point.
+        """
+        y = np.asarray(y, dtype=float)
+        KF_nodes = self.F_nodes + chi * self._int_nodes
+        i = np.clip(np.searchsorted(KF_nodes, y, side="left") - 1, 0, None)
+        dy = np.maximum(y - KF_nodes[i], 0.0)
+        Fi, si = self.F_nodes[i], self._slopes[i]
+        a = 0.5 * chi * si
+        b = si + chi * Fi
+        root = np.sqrt(b * b + 4.0 * a * dy)
+        denom = b + root
+        with np.errstate(divide="ignore", invalid="ignore"):
+            u = np.where(dy > 0, 2.0 * dy / denom, 0.0)
+        t = self.t_nodes[i] + u
+        reachable = np.isfinite(t) & (t <= self.t_end) & (denom > 0) | (dy == 0)
+        return np.where(reachable, t, np.inf)
+
+    def __repr__(self) -> str:
+        return f"{type(self).__name__}(t={self.t_nodes.tolist()}, F={self.F_nodes.tolist()}, tail_slope={self.tail_slope})"
+
+
+class StepLoad(PiecewiseLinearLoad):
+    """F(t) = F0 for t >= 0: the creep test."""
+
+    def __init__(self, F0: float):
+        if not (np.isfinite(F0) and F0 > 0):
+            raise ValueError(f"F0 = {F0!r} is outside its valid range: a step load needs F0 > 0")
+        self.F0 = float(F0)
+        super().__init__([0.0], [self.F0], tail_slope=0.0)
+
+    def __repr__(self) -> str:
+        return f"StepLoad(F0={self.F0!r})"
+
+
+class RampLoad(PiecewiseLinearLoad):
+    """F(t) = rate * t up to ``t_hold``, then held at ``rate * t_hold``.
+
+    With ``t_hold=None`` the ramp goes on for ever. F(0) = 0: the contact zone
+    starts as a point.
+    """
+
+    def __init__(self, rate: float, t_hold: float | None = None):
+        if not (np.isfinite(rate) and rate > 0):
+            raise ValueError(f"rate = {rate!r} is outside its valid range: a ramp load needs rate > 0")
+        if t_hold is not None and not (np.isfinite(t_hold) and t_hold > 0):
+            raise ValueError(f"t_hold = {t_hold!r} is outside its valid range: t_hold must be > 0 or None")
+        self.rate = float(rate)
+        self.t_hold = None if t_hold is None else float(t_hold)
+        if t_hold is None:
+            super().__init__([0.0], [0.0], tail_slope=self.rate)
+        else:
+            super().__init__([0.0, self.t_hold], [0.0, self.rate * self.t_hold], tail_slope=0.0)
+
+    def __repr__(self) -> str:
+        return f"RampLoad(rate={self.rate!r}, t_hold={self.t_hold!r})"
+
+
+class TabulatedLoad(PiecewiseLinearLoad):
+    """F given at times ``0 = t[0] < t[1] < ...``, linear in between, defined up to ``t[-1]``."""
+
+    def __init__(self, t, F):
+        super().__init__(t, F, tail_slope=None)
+
+    def __repr__(self) -> str:
+        return f"TabulatedLoad(t={self.t_nodes.tolist()}, F={self.F_nodes.tolist()})"

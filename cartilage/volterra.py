@@ -1,0 +1,72 @@
+"""The Volterra operator K of ``Operator`` and its inverse ``K_inv`` on a time grid.
+
+    K y(t)     = y(t) + chi * int_0^t y(tau) dtau                          (Operator)
+    K^{-1} Y(t) = Y(t) - chi * int_0^t Y(tau) exp(-chi (t - tau)) dtau      (K_inv)
+
+Both act along axis 0 of an array sampled on any strictly increasing grid
+``t`` that starts at 0 (the operators integrate from 0). Both use product
+integration of the piecewise-linear interpolant of the samples, so they are
+exact for piecewise-linear data and second-order accurate for smooth data,
+and ``K_inv`` is unconditionally stable however large ``chi * dt`` is.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = ["K", "K_inv"]
+
+
+def _grid(y, t):
+    t = np.asarray(t, dtype=float)
+    y = np.asarray(y, dtype=float)
+    if t.ndim != 1 or t.size < 1:
+        raise ValueError("t must be a non-empty 1-D time grid")
+    if t[0] != 0.0:
+        raise ValueError(f"the time grid must start at t = 0 (the operators integrate from 0), got t[0] = {t[0]!r}")
+    if np.any(np.diff(t) <= 0):
+        raise ValueError("the time grid t must be strictly increasing")
+    if y.shape[:1] != t.shape:
+        raise ValueError(f"y must have len(t) = {t.size} rows along axis 0, got shape {y.shape}")
+    return y, t
+
+
+def _chi(chi):
+    if not (np.isfinite(chi) and chi >= 0):
+        raise ValueError(f"chi = {chi!r} is outside its valid range: chi must be finite and >= 0")
+    return float(chi)
+
+
+def K(y, t, chi):
+    """``K y`` on the grid ``t`` (``Operator``), cumulative trapezoidal rule."""
+    y, t = _grid(y, t)
+    chi = _chi(chi)
+    h = np.diff(t).reshape((-1,) + (1,) * (y.ndim - 1))
+    integral = np.concatenate((np.zeros_like(y[:1]), np.cumsum(0.5 * h * (y[1:] + y[:-1]), axis=0)))
+    return y + chi * integral
+
+
+def K_inv(Y, t, chi):
+    """``K^{-1} Y`` on the grid ``t`` (``K_inv``).
+
+    The memory integral obeys, on each step of length h,
+    ``I(t+h) = exp(-chi h) I(t) + w0 Y(t) + w1 Y(t+h)`` with the weights that
+    integrate the linear interpolant of Y against the exponential exactly.
+    """
+    Y, t = _grid(Y, t)
+    chi = _chi(chi)
+    if chi == 0.0:
+        return Y.copy()
+    z = chi * np.diff(t)
+    decay = np.exp(-z)
+    one_minus = -np.expm1(-z)  # 1 - exp(-z), accurate for small z
+    # w1 = (1 - (1 - e^{-z}) / z) / chi; the series avoids cancellation for small z
+    small = z < 1e-3
+    zs = np.where(small, z, 1.0)
+    w1 = np.where(small, (z / 2 - z * z / 6 + z**3 / 24) / chi, (1.0 - one_minus / zs) / chi)
+    w0 = one_minus / chi - w1
+    memory = np.empty_like(Y)
+    memory[0] = 0.0
+    for n in range(z.size):
+        memory[n + 1] = decay[n] * memory[n] + w0[n] * Y[n] + w1[n] * Y[n + 1]
+    return Y - chi * memory
