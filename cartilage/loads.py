@@ -45,15 +45,17 @@ class PiecewiseLinearLoad:
         steps = np.diff(t)
         if np.any(steps <= 0):
             i = int(np.argmax(steps <= 0)) + 1
-            raise ValueError(f"load times must be strictly increasing: t[{i}] = {t[i]!r} <= t[{i - 1}] = {t[i - 1]!r}")
+            raise ValueError(
+                f"load times must be strictly increasing: t[{i}] = {float(t[i])!r} <= t[{i - 1}] = {float(t[i - 1])!r}"
+            )
         if np.any(F < 0):
             i = int(np.argmax(F < 0))
-            raise ValueError(f"a load must be non-negative (F >= 0): F(t={t[i]!r}) = {F[i]!r}")
+            raise ValueError(f"a load must be non-negative (F >= 0): F(t={float(t[i])!r}) = {float(F[i])!r}")
         if np.any(np.diff(F) < 0):
             i = int(np.argmax(np.diff(F) < 0)) + 1
             raise ValueError(
-                f"the load must be non-decreasing (monotone): F decreases at t = {t[i]!r} "
-                f"(F = {F[i - 1]!r} before, {F[i]!r} there); the model assumes a growing contact zone"
+                f"the load must be non-decreasing (monotone): F decreases at t = {float(t[i])!r} "
+                f"(F = {float(F[i - 1])!r} before, {float(F[i])!r} there); the model assumes a growing contact zone"
             )
         if tail_slope is not None and not (np.isfinite(tail_slope) and tail_slope >= 0):
             raise ValueError(f"tail_slope = {tail_slope!r} must be finite and >= 0 (a non-decreasing load)")
@@ -118,11 +120,16 @@ class PiecewiseLinearLoad:
         with np.errstate(divide="ignore", invalid="ignore"):
             u = np.where(dy > 0, 2.0 * dy / denom, 0.0)
         t = self.t_nodes[i] + u
-        reachable = np.isfinite(t) & (t <= self.t_end) & (denom > 0) | (dy == 0)
+        if np.isfinite(self.t_end):
+            # a y that exceeds K F(t_end) by rounding only (a cube of a cube root, say) maps to t_end
+            within = y <= KF_nodes[-1] * (1.0 + 1e-12)
+            t = np.where(within, np.minimum(t, self.t_end), np.inf)
+        reachable = (np.isfinite(t) & (denom > 0)) | (dy == 0)
         return np.where(reachable, t, np.inf)
 
     def __repr__(self) -> str:
-        return f"{type(self).__name__}(t={self.t_nodes.tolist()}, F={self.F_nodes.tolist()}, tail_slope={self.tail_slope})"
+        name = type(self).__name__
+        return f"{name}(t={self.t_nodes.tolist()}, F={self.F_nodes.tolist()}, tail_slope={self.tail_slope})"
 
 
 class StepLoad(PiecewiseLinearLoad):

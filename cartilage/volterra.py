@@ -62,7 +62,7 @@ def K_inv(Y, t, chi):
     one_minus = -np.expm1(-z)  # 1 - exp(-z), accurate for small z
     # w1 = (1 - (1 - e^{-z}) / z) / chi; the series avoids cancellation for small z
     small = z < 1e-3
-    zs = np.where(small, z, 1.0)
+    zs = np.where(small, 1.0, z)  # placeholder where the series is used
     w1 = np.where(small, (z / 2 - z * z / 6 + z**3 / 24) / chi, (1.0 - one_minus / zs) / chi)
     w0 = one_minus / chi - w1
     memory = np.empty_like(Y)
