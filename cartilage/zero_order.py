@@ -153,6 +153,26 @@ class ZeroOrderSolution:
             P = P - model.chi * C * self._memory(s, times, b2, kappa, inside)
         return P[:, inverse].reshape(times.shape + s_all.shape)
 
+    def force(self, nodes: int = 24) -> np.ndarray:
+        """``iint P dx`` over omega_0(t) by quadrature, at every t: a check of equilibrium ``load``.
+
+        P depends on x through ``s = x1^2 + beta0^2 x2^2`` only and ``dx = (pi / beta0) ds``;
+        the s-integral is split where P is not smooth (s = b0(t_i)^2 at t = 0 and at the load's
+        breakpoints) and each piece gets a Gauss-Legendre rule with ``nodes`` points.
+        """
+        beta, chi = float(self.beta[0]), self.model.chi
+        kinks = np.cbrt(self.load.K(np.append(0.0, self.load.breakpoints[self.load.breakpoints < self.t.max()]),
+                                    chi) / _kappa(self.model, beta))
+        u, w = np.polynomial.legendre.leggauss(nodes)
+        out = np.empty_like(self.t)
+        for k, (t, b) in enumerate(zip(self.t, self.b, strict=True)):
+            cuts = np.unique(np.clip(np.concatenate(([0.0, b * b], kinks)), 0.0, b * b))
+            half = 0.5 * np.diff(cuts)[:, None]
+            s = 0.5 * (cuts[1:] + cuts[:-1])[:, None] + half * u[None, :]
+            P = self.pressure(np.sqrt(s), 0.0, t=[t])[0]
+            out[k] = np.pi / beta * np.sum(half * P * w[None, :])
+        return out
+
     def _memory(self, s, times, b2, kappa, inside):
         """int_{t_*}^t (b0(tau)^2 - s)^2 exp(-chi (t - tau)) dtau for every (time, s) inside the zone.
 

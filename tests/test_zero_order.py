@@ -235,3 +235,9 @@ def test_bad_input_to_solve():
         zero_order.solve(MODEL, TabulatedLoad([0, 1], [0, 1]), [0.5, 2.0])
     with pytest.raises(ValueError, match=r"e1 is outside its valid range: e1 must be in \(0, 1\]"):
         zero_order.beta0(1.5)
+
+
+@pytest.mark.parametrize("load", LOADS, ids=repr)
+def test_force_check_equals_the_load(load):
+    t = np.linspace(0, 8, 9)
+    np.testing.assert_allclose(zero_order.solve(MODEL, load, t).force(), load(t), rtol=1e-12, atol=1e-13)

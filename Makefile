@@ -1,0 +1,57 @@
+# The compendium's commands. `make book` and `make test` are the two a new user needs.
+SHELL := /bin/bash
+PYTHON ?= $(shell command -v python3.11 || command -v python3)
+VENV := .venv
+BIN := $(VENV)/bin
+STAMP := $(VENV)/.installed
+NOTEBOOKS := $(wildcard book/*.ipynb)
+# Use the kernel of this venv, whatever kernels the user has elsewhere
+export JUPYTER_PREFER_ENV_PATH := 1
+export MPLBACKEND := Agg
+export PYDEVD_DISABLE_FILE_VALIDATION := 1
+
+.PHONY: book test test-lib test-notebooks test-book lint notebooks figures bench clean
+
+$(STAMP): requirements.txt pyproject.toml
+	@$(PYTHON) -c 'import sys; assert sys.version_info[:2] == (3, 11), "Python 3.11 is required, found " + sys.version' \
+	  || { echo "make: set PYTHON=/path/to/python3.11"; exit 1; }
+	$(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --disable-pip-version-check -r requirements.txt
+	$(BIN)/python -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation -e .
+	$(BIN)/python -m ipykernel install --sys-prefix --name python3 --display-name "Python 3 (cartilage)" >/dev/null
+	@touch $@
+
+## book: build the HTML book into _build/html (the main job)
+book: $(STAMP)
+	$(BIN)/jupyter-book build . --keep-going
+	@echo "Open _build/html/index.html"
+
+## test: library tests, nbval on every chapter, the warning-free book build, ruff
+test: lint test-lib test-notebooks test-book
+
+lint: $(STAMP)
+	$(BIN)/ruff check cartilage tests
+
+test-lib: $(STAMP)
+	$(BIN)/python -m pytest tests
+
+test-notebooks: $(STAMP)
+	$(BIN)/python -m pytest --nbval --nbval-current-env --nbval-sanitize-with book/sanitize.cfg book
+
+test-book: $(STAMP)
+	$(BIN)/jupyter-book build . -W -n --keep-going
+
+## notebooks: re-execute every chapter and store its outputs in place
+notebooks: $(STAMP)
+	$(BIN)/jupyter-execute --inplace --timeout=600 $(NOTEBOOKS)
+
+## figures: regenerate every figure of the book as PNG into figures/
+figures: $(STAMP)
+	$(BIN)/python -m cartilage.figures figures
+
+## bench: timing benchmarks (not part of make test)
+bench: $(STAMP)
+	$(BIN)/python -m pytest -m bench -o addopts="" -s tests/bench
+
+clean:
+	rm -rf _build figures .pytest_cache .hypothesis

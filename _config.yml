@@ -1,0 +1,51 @@
+title: "Biphasic cartilage contact with tangential displacements: an executable compendium"
+author: "The cartilage compendium team, after A.A. Koroleva, S.V. Rogosin and G.S. Mishuris"
+copyright: "2026"
+logo: ""
+only_build_toc_files: true
+exclude_patterns: [".venv/*", "_build/*", "README.md", "**/.ipynb_checkpoints/*", "tests/*", "cartilage/*", ".pytest_cache/*", ".hypothesis/*", ".ruff_cache/*", "figures/*", "*.egg-info/*"]
+
+execute:
+  # Every build re-runs every chapter: jupyter-cache keys on cell code only and would miss library changes.
+  execute_notebooks: force
+  timeout: 600
+  allow_errors: false
+  stderr_output: warn
+
+parse:
+  myst_enable_extensions:
+    - amsmath
+    - dollarmath
+    - colon_fence
+    - deflist
+    - substitution
+  myst_dmath_double_inline: true
+
+bibtex_bibfiles:
+  - book/references.bib
+
+html:
+  use_issues_button: false
+  use_repository_button: false
+  use_download_button: true
+  home_page_in_navbar: true
+
+launch_buttons:
+  notebook_interface: classic
+  thebe: false
+
+sphinx:
+  extra_extensions:
+    - sphinx_proof
+  config:
+    numfig: true
+    math_numfig: true
+    math_eqref_format: "({number})"
+    bibtex_reference_style: author_year
+    nb_execution_raise_on_error: true
+    mathjax3_config:
+      tex:
+        macros:
+          K: "\\mathcal{K}"
+          dd: "\\mathrm{d}"
+          x: "\\mathbf{x}"

@@ -1,0 +1,6 @@
+format: jb-book
+root: book/intro
+chapters:
+  - file: book/zero-order
+  - file: book/errata
+  - file: book/bibliography

@@ -1,0 +1,45 @@
+"""Benchmark (make bench): zero_order.solve on 10^4 times plus pressure on 200 x 200 at 10 instants.
+
+Target (issue 2): under 50 ms on the 2-core reference machine. Reported as the best of 7 runs, and as a
+ratio to a reference computation measured in the same run (a numpy pass over the same 4e5 values), since
+these machines are noisy.
+"""
+
+import time
+
+import numpy as np
+import pytest
+
+from cartilage import ContactModel, RampLoad, StepLoad, zero_order
+
+
+def best_of(fn, repeat=7):
+    times = []
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - t0)
+    return min(times)
+
+
+@pytest.mark.bench
+@pytest.mark.parametrize("load", [StepLoad(1.0), RampLoad(0.5, t_hold=3.0)], ids=repr)
+def test_solve_and_pressure_time(load):
+    model = ContactModel(0.6, 0.8, 2.0, 1.0)
+    t = np.linspace(0, 10, 10_000)
+
+    def run():
+        sol = zero_order.solve(model, load, t)
+        b, beta = sol.b[-1], sol.beta[0]
+        X1, X2 = np.meshgrid(np.linspace(-1.1, 1.1, 200) * b, np.linspace(-1.1, 1.1, 200) * b / beta)
+        return sol.pressure(X1, X2, t=np.linspace(1, 10, 10))
+
+    X = np.random.default_rng(0).random((10, 200, 200))
+
+    def reference():  # one exp, one power and one product over the same number of values
+        return np.exp(-X) * X**2.5 + X
+
+    elapsed, ref = best_of(run), best_of(reference)
+    print(f"\n{load!r}: solve(10^4 times) + pressure(200x200, 10 instants) = {1e3 * elapsed:.1f} ms "
+          f"(best of 7); {elapsed / ref:.1f}x a 4e5-value numpy pass ({1e3 * ref:.2f} ms)")
+    assert elapsed < 0.05
