@@ -37,6 +37,8 @@ launch_buttons:
 sphinx:
   extra_extensions:
     - sphinx_proof
+    # MathJax 3 served from the book itself, so equations render offline too
+    - sphinx-mathjax-offline
   config:
     numfig: true
     math_numfig: true
