@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["K", "K_inv"]
+__all__ = ["K", "K_inv", "K_inv_weights"]
 
 
 def _grid(y, t):
@@ -46,17 +46,19 @@ def K(y, t, chi):
     return y + chi * integral
 
 
-def K_inv(Y, t, chi):
-    """``K^{-1} Y`` on the grid ``t`` (``K_inv``).
+def K_inv_weights(t, chi):
+    """Per-step coefficients of the ``K_inv`` recurrence on the grid ``t`` (chi > 0).
 
-    The memory integral obeys, on each step of length h,
-    ``I(t+h) = exp(-chi h) I(t) + w0 Y(t) + w1 Y(t+h)`` with the weights that
-    integrate the linear interpolant of Y against the exponential exactly.
+    The memory ``I(t) = int_0^t Y(tau) exp(-chi (t - tau)) dtau`` obeys, on each step of length h,
+    ``I_{n+1} = decay_n I_n + w0_n Y_n + w1_n Y_{n+1}`` with the weights that integrate the linear
+    interpolant of Y against the exponential exactly. Returns ``(decay, w0, w1)``, each of length
+    ``len(t) - 1``. Time-marching solvers use them to apply K^{-1} one step at a time with the same
+    arithmetic as :func:`K_inv`.
     """
-    Y, t = _grid(Y, t)
+    t = np.asarray(t, dtype=float)
     chi = _chi(chi)
     if chi == 0.0:
-        return Y.copy()
+        raise ValueError("K_inv_weights needs chi > 0 (at chi = 0, K^{-1} is the identity)")
     z = chi * np.diff(t)
     decay = np.exp(-z)
     one_minus = -np.expm1(-z)  # 1 - exp(-z), accurate for small z
@@ -65,8 +67,18 @@ def K_inv(Y, t, chi):
     zs = np.where(small, 1.0, z)  # placeholder where the series is used
     w1 = np.where(small, (z / 2 - z * z / 6 + z**3 / 24) / chi, (1.0 - one_minus / zs) / chi)
     w0 = one_minus / chi - w1
+    return decay, w0, w1
+
+
+def K_inv(Y, t, chi):
+    """``K^{-1} Y`` on the grid ``t`` (``K_inv``), by the recurrence of :func:`K_inv_weights`."""
+    Y, t = _grid(Y, t)
+    chi = _chi(chi)
+    if chi == 0.0:
+        return Y.copy()
+    decay, w0, w1 = K_inv_weights(t, chi)
     memory = np.empty_like(Y)
     memory[0] = 0.0
-    for n in range(z.size):
+    for n in range(decay.size):
         memory[n + 1] = decay[n] * memory[n] + w0[n] * Y[n] + w1[n] * Y[n + 1]
     return Y - chi * memory

@@ -1,0 +1,409 @@
+"""The first-order approximation (Section 4.2) and the algorithm of Section 5.
+
+The system
+----------
+The ansatz ``contact1``, ``omega_1`` is ``P = K^{-1}(eta (Q0 + eps Q1)^2)`` on the zone
+``{Q0 + eps Q1 >= 0}``, with ``Q0 = 1 - x1^2/b^2 - beta^2 x2^2/b^2`` and
+``Q1 = a40 x1^4 + a22 x1^2 x2^2 + a04 x2^4``. It satisfies ``Bound1`` and ``Bound2`` exactly.
+Substituting it into ``EqFP_new2`` and collecting powers of x gives six equations, which
+:func:`cartilage.symbolic.first_order_system` derives. They differ from the printed
+``varepsilon_1_20`` .. ``varepsilon_1_04`` in the sign of every ``eps theta`` term (see the errata);
+this module solves the derived system.
+
+The closure
+-----------
+Six equations, seven unknowns (eta, delta, b, beta, a40, a22, a04). The load enters through
+equilibrium ``load``: the zone grows, so K commutes with the integral over it and
+
+    K F(t) = iint_{omega_1(t)} eta (Q0 + eps Q1)^2 dx                           (closure)
+
+which is exact for the ansatz. It is the seventh equation. The paper's ``varepsilon_1`` cannot
+play that role: at eps = 0 it is satisfied identically by every ellipse with beta = beta0, so it
+leaves b undetermined. ``rel2aaa`` can (at eps = 0 it is K applied to ``a_0(0)``), and both are
+then consequences of the system up to the order of the approximation: :func:`consistency`
+measures their residuals.
+
+The theta approximation
+-----------------------
+``theta_{2k,2l} = K^{-1}(eta b^{-2k} beta^{2l})`` (``theta``) lets K^{-1} act on the polynomial
+coefficients of ``grad Psi_2 . grad p0`` (``nabla_0``). That treats every point as in contact since
+t = 0; a point that enters the zone later has p = 0 before its critical time (compare
+``P_0_fin2``), so at such points the first-order equation holds only up to an O(eps) error.
+:meth:`FirstOrderSolution.pressure` applies K^{-1} with the critical times, as ``P_0_fin2`` does.
+
+Unknowns are solved in variables scaled with b (``eta = eta_hat b^4``, ``a_ij = A_ij / b^4``,
+``B = b^2``; :func:`cartilage.symbolic.first_order_scaled`), which stay regular when the zone is a
+point (a ramp at t = 0).
+"""
+
+from __future__ import annotations
+
+import warnings
+from dataclasses import dataclass, field
+from functools import lru_cache
+
+import numpy as np
+import sympy as sp
+
+from . import symbolic, volterra, zero_order, zone
+from .loads import PiecewiseLinearLoad
+from .model import ContactModel
+from .zone import ValidityError
+
+__all__ = ["FirstOrderSolution", "ConvergenceError", "ValidityError", "solve", "consistency",
+           "PERTURBATION_LIMIT", "PERTURBATION_WARN"]
+
+#: the zone becomes unbounded when 4 gamma / alpha^2 reaches 1, i.e. the perturbation reaches 1/4
+PERTURBATION_LIMIT = 0.25
+#: beyond this the expansion in eps is doubtful (|eps Q1| is a tenth of Q0's terms at the boundary)
+PERTURBATION_WARN = 0.1
+
+
+class ConvergenceError(RuntimeError):
+    """A solver did not converge; ``history`` holds its residual (or update) norms."""
+
+    def __init__(self, message, history):
+        super().__init__(f"{message}; residual history: {', '.join(f'{h:.2e}' for h in history)}")
+        self.history = list(history)
+
+
+@lru_cache(maxsize=1)
+def _compiled():
+    """Numeric functions of the derived scaled system (sympy -> numpy, once)."""
+    r = symbolic.first_order_scaled()
+    s = r["symbols"]
+    th = [s[f"theta{k}"] for k in ("20", "22", "40", "42", "44")]
+    A = [s["A40"], s["A22"], s["A04"]]
+    shape_args = [s["eta_hat"], s["beta"], s["B"], *th, s["mu"], s["e2"]]
+    shape = sp.lambdify(shape_args, [r["A40"], r["A22"], r["A04"]], "numpy", cse=True)
+    beta_sq = sp.lambdify([*th, *A, s["mu"], s["e1"], s["e2"], s["eps"]], r["beta_squared"], "numpy", cse=True)
+    eta_hat = sp.lambdify([*th, *A, s["beta"], s["mu"], s["eps"]], r["eta_hat"], "numpy", cse=True)
+    return shape, beta_sq, eta_hat
+
+
+def _g(y):
+    """The functions under K^{-1} in ``theta``: eta b^{-2k} beta^{2l} = eta_hat B^{2-k} beta^{2l}."""
+    eta_hat, beta, B = y
+    b2 = beta * beta
+    eb2 = eta_hat * b2
+    return np.array([eta_hat * B, eb2 * B, eta_hat, eb2, eb2 * b2])
+
+
+def _shape(y, theta, model):
+    """A40, A22, A04 from the quartic equations (``varepsilon_1_40``, ``_22``, ``_04``), given (eta_hat, beta, B)."""
+    return np.array(_compiled()[0](*y, *theta, model.mu, model.e2))
+
+
+def _update(y, theta, KF, model, where=""):
+    """One sweep of the Section 5 algorithm at fixed memory terms: (eta_hat, beta, B) -> new values.
+
+    The A's come from the quartic equations with the given (eta_hat, beta, B); then beta, eta_hat
+    from the x1^2, x2^2 equations and B from the closure.
+    """
+    _, beta_sq, eta_hat_of = _compiled()
+    A = _shape(y, theta, model)
+    beta_new = np.sqrt(beta_sq(*theta, *A, model.mu, model.e1, model.e2, model.eps))
+    eta_new = eta_hat_of(*theta, *A, beta_new, model.mu, model.eps)
+    I = zone.integral_p(beta_new, model.eps * A, where=where)
+    B_new = np.cbrt(KF / (eta_new * I))
+    return np.array([eta_new, beta_new, B_new]), A
+
+
+@dataclass(frozen=True)
+class FirstOrderSolution:
+    """First-order solution on a time grid; arrays indexed like ``t``.
+
+    ``eta`` (eta^(1)), ``delta`` (delta^(1)), ``b`` (b_1), ``beta`` (beta_1), ``a40, a22, a04``
+    (``Q1``); ``theta`` the memory terms theta_{2k,2l} as a dict keyed "20", "22", "40", "42", "44";
+    ``perturbation`` the size of eps Q1 relative to Q0 at the boundary (:func:`cartilage.zone.perturbation`);
+    ``iterations``: Newton iterations per step (marching) or sweeps over the history (iteration).
+    At an instant with no contact (b = 0, a ramp at t = 0) the zone is a point and a_ij are 0.
+    """
+
+    model: ContactModel
+    load: PiecewiseLinearLoad
+    t: np.ndarray
+    method: str
+    eta_hat: np.ndarray = field(repr=False)
+    beta: np.ndarray = field(repr=False)
+    B: np.ndarray = field(repr=False)
+    A: np.ndarray = field(repr=False)
+    theta: dict = field(repr=False)
+    iterations: np.ndarray = field(repr=False)
+
+    @property
+    def b(self):
+        return np.sqrt(self.B)
+
+    @property
+    def eta(self):
+        return self.eta_hat * self.B**2
+
+    @property
+    def delta(self):
+        """``varepsilon_1_00``: ``mu delta = 4 eta (1 + beta^2) / b^2``."""
+        return 4.0 * self.eta_hat * self.B * (1.0 + self.beta**2) / self.model.mu
+
+    def _a(self, i):
+        return np.divide(self.A[i], self.B**2, out=np.zeros_like(self.B), where=self.B > 0)
+
+    @property
+    def a40(self):
+        return self._a(0)
+
+    @property
+    def a22(self):
+        return self._a(1)
+
+    @property
+    def a04(self):
+        return self._a(2)
+
+    @property
+    def perturbation(self):
+        return zone.perturbation(self.beta, self.model.eps * self.A)
+
+    @property
+    def area(self):
+        """Area of the zone ``{Q0 + eps Q1 >= 0}``: ``A_00`` over it."""
+        return zone.moment(0, 0, self.B, self.beta, self.model.eps * self.A, self.model.e1, self.model.e2)
+
+    def moment(self, k, l):
+        """``A_{k,l}`` (``IntPhi_kl``) over the first-order zone at every t."""
+        return zone.moment(k, l, self.B, self.beta, self.model.eps * self.A, self.model.e1, self.model.e2)
+
+    def boundary(self, n: int = 200):
+        """The contour ``Q0 + eps Q1 = 0`` at every t: arrays ``x1, x2`` of shape ``(len(t), n)``."""
+        psi = np.linspace(0.0, 2.0 * np.pi, n)
+        r = np.sqrt(self.B[:, None] * zone.radius2(self.beta, self.model.eps * self.A, psi))
+        return r * np.cos(psi), r * np.sin(psi) / self.beta[:, None]
+
+    def polynomial(self, x1, x2):
+        """``Q0 + eps Q1`` at every t (rows) at the points (x1, x2) of the bounded zone, and -1 outside it."""
+        x1, x2 = (np.ravel(v) for v in np.broadcast_arrays(np.asarray(x1, float), np.asarray(x2, float)))
+        B, beta = self.B[:, None], self.beta
+        safe_B = np.where(B > 0, B, 1.0)
+        r2, psi = zone.elliptic_polar(x1[None, :], x2[None, :], safe_B, beta[:, None])
+        epsA = self.model.eps * self.A
+        # gamma at each point's own angle: the three coefficients per time, the basis per point
+        c2, s2 = np.cos(psi) ** 2, np.sin(psi) ** 2
+        b2 = (beta * beta)[:, None]
+        g = epsA[0][:, None] * c2 * c2 + epsA[1][:, None] / b2 * c2 * s2 + epsA[2][:, None] / (b2 * b2) * s2 * s2
+        q = 1.0 - r2 + g * r2 * r2
+        inside = (B > 0) & (r2 < 2.0 / (1.0 + np.sqrt(1.0 - 4.0 * g)))
+        return np.where(inside, q, -1.0)
+
+    def pressure(self, x1, x2, t=None):
+        """``P^(1) = K^{-1}(eta (Q0 + eps Q1)^2)`` (``omega_1``) with each point's critical time.
+
+        p is zero at a point until the zone reaches it, as in ``P_0_fin2``. K^{-1} is applied on
+        the solution's time grid (second order in the step); ``t``, if given, must be grid times.
+        Shape ``(len(t),) + broadcast(x1, x2).shape``.
+        """
+        shape = np.broadcast(np.asarray(x1), np.asarray(x2)).shape
+        if t is None:
+            keep = np.arange(self.t.size)
+        else:
+            t = np.atleast_1d(np.asarray(t, dtype=float))
+            keep = np.minimum(np.searchsorted(self.t, t), self.t.size - 1)
+            if not np.allclose(self.t[keep], t, rtol=0, atol=1e-12 * max(1.0, self.t[-1])):
+                raise ValueError("pressure: t must be times of the solution's grid (K^{-1} is applied on it)")
+        q = self.polynomial(x1, x2)
+        p = np.where(q > 0, (self.eta_hat * self.B**2)[:, None] * q * q, 0.0)
+        return volterra.K_inv(p, self.t, self.model.chi)[keep].reshape((keep.size,) + shape)
+
+    def force(self, t=None, n_r: int = 24, n_psi: int = 64):
+        """``iint P dx`` over the zone by quadrature at the times ``t`` (default: all): a check of ``load``.
+
+        Gauss-Legendre in the elliptic radius, midpoint rule in psi (``cartilage.zone``).
+        """
+        times = self.t if t is None else np.atleast_1d(t)
+        u, w = np.polynomial.legendre.leggauss(n_r)
+        psi = (np.arange(n_psi) + 0.5) * 2 * np.pi / n_psi
+        out = []
+        for tk in times:
+            k = int(np.searchsorted(self.t, tk))
+            beta = self.beta[k]
+            R = np.sqrt(zone.radius2(beta, self.model.eps * self.A[:, k], psi))[:, None]
+            r = 0.5 * R * (u[None, :] + 1)
+            b = np.sqrt(self.B[k])
+            P = self.pressure(b * r * np.cos(psi)[:, None], b * r * np.sin(psi)[:, None] / beta, t=[self.t[k]])[0]
+            out.append(self.B[k] / beta * np.sum(P * r * 0.5 * R * w[None, :]) * 2 * np.pi / n_psi)
+        return np.array(out)
+
+
+def _check(model, load, t):
+    if not isinstance(model, ContactModel):
+        raise TypeError("model must be a cartilage.ContactModel")
+    if not isinstance(load, PiecewiseLinearLoad):
+        raise TypeError("load must be a cartilage.loads load (StepLoad, RampLoad, TabulatedLoad)")
+    t = np.atleast_1d(np.asarray(t, dtype=float))
+    if t.ndim != 1 or t.size < 1 or t[0] != 0.0 or np.any(np.diff(t) <= 0) or not np.all(np.isfinite(t)):
+        raise ValueError("t must be a strictly increasing time grid starting at t = 0 (the memory terms start there)")
+    return t
+
+
+def _zero_order_start(model, load, t):
+    z = zero_order.solve(model, load, t)
+    return np.stack([zero_order.eta0(np.ones_like(t), model), z.beta, z.b**2])
+
+
+def _march(model, KF, t, y0, tol, max_iter, kinks):
+    """Causal time marching: one Newton solve per step for (eta_hat, beta, B), memory applied step by step.
+
+    Newton uses a chord Jacobian (finite differences, refreshed whenever convergence slows) and
+    stops when the estimated error ``rho / (1 - rho) |dy|`` is below ``tol`` (rho: the observed
+    contraction of the iteration, carried from step to step), so a step usually costs one or two
+    evaluations of the system; the predictor is the parabola through the last three steps.
+    """
+    n_t = t.size
+    y = np.empty((3, n_t))
+    theta = np.empty((5, n_t))
+    iterations = np.zeros(n_t, dtype=int)
+    chi = model.chi
+    if chi > 0:
+        decay, w0, w1 = volterra.K_inv_weights(t, chi)
+    memory, g_prev = np.zeros(5), np.zeros(5)
+    J_inv, rho = None, 0.9  # no observed contraction yet: be conservative
+
+    def residual(Y, n, slope, offset):
+        new, _ = _update(Y, slope * _g(Y) + offset, KF[n], model, f" at t = {t[n]:g}")
+        return Y - new
+
+    for n in range(n_t):
+        if n == 0 or chi == 0:
+            slope, offset = 1.0, np.zeros(5)
+        else:
+            slope = 1.0 - chi * w1[n - 1]
+            offset = -chi * (decay[n - 1] * memory + w0[n - 1] * g_prev)
+        if n < 3 or np.any((kinks > t[n - 3]) & (kinks < t[n])):
+            current = y0[:, n].copy()  # no smooth history to extrapolate: start from zero order
+        else:  # the parabola through the last three steps
+            h0, h1, h2 = t[n] - t[n - 1], t[n] - t[n - 2], t[n] - t[n - 3]
+            current = (h1 * h2 / ((h1 - h0) * (h2 - h0)) * y[:, n - 1] - h0 * h2 / ((h1 - h0) * (h2 - h1)) * y[:, n - 2]
+                       + h0 * h1 / ((h2 - h0) * (h2 - h1)) * y[:, n - 3])
+        scale = np.maximum(np.abs(y0[:, n]), 1e-300)
+        history = []
+        for it in range(1, max_iter + 1):
+            R = residual(current, n, slope, offset)
+            if J_inv is None or (len(history) > 1 and history[-1] > 1e-2 * history[-2]):
+                h = 1e-7 * np.maximum(np.abs(current), 1e-8 * scale)
+                Rh = residual(current[:, None] + np.diag(h), n, slope, offset[:, None])
+                J_inv = np.linalg.inv((Rh - R[:, None]) / h[None, :])
+            step = J_inv @ R
+            current = current - step
+            history.append(float(np.max(np.abs(step) / scale)))
+            if len(history) > 1:
+                rho = min(history[-1] / max(history[-2], 1e-300), 0.9)
+            # a single step is trusted only if it was already small (the carried rho may not apply)
+            if (rho / (1.0 - rho) * history[-1] < tol and (it > 1 or history[-1] < 1e4 * tol)) \
+                    or history[-1] < 1e-3 * tol:
+                break
+        else:
+            raise ConvergenceError(f"first-order marching did not converge at t = {t[n]:g} in {max_iter} Newton "
+                                   f"iterations", history)
+        y[:, n], iterations[n] = current, it
+        g = _g(current)
+        theta[:, n] = slope * g + offset
+        if chi > 0 and n > 0:
+            memory = decay[n - 1] * memory + w0[n - 1] * g_prev + w1[n - 1] * g
+        g_prev = g
+    return y, _shape(y, theta, model), theta, iterations
+
+
+def _iterate(model, KF, t, y0, tol, max_iter):
+    """The paper's algorithm (Section 5): sweeps over the whole history until nothing changes."""
+    y = y0.copy()
+    scale = np.maximum(np.abs(y0), 1e-300)
+    history = []
+    for sweep in range(1, max_iter + 1):
+        theta = volterra.K_inv(_g(y).T, t, model.chi).T
+        new, A = _update(y, theta, KF, model)
+        history.append(float(np.max(np.abs(new - y) / scale)))
+        y = new
+        if history[-1] < tol:
+            theta = volterra.K_inv(_g(y).T, t, model.chi).T
+            return y, _shape(y, theta, model), theta, np.full(t.size, sweep)
+        if sweep > 3 and history[-1] > history[-2] > history[-3]:
+            break
+    raise ConvergenceError(f"the Section 5 iteration did not converge in {len(history)} sweeps (it converges "
+                           f"only while the eps terms are a contraction; try method='marching' or a smaller eps)",
+                           history)
+
+
+def solve(model: ContactModel, load: PiecewiseLinearLoad, t, method: str = "marching",
+          tol: float = 1e-10, max_iter: int = 50) -> FirstOrderSolution:
+    """First-order solution on the grid ``t`` (which must start at 0: the memory terms integrate from there).
+
+    ``method="marching"``: causal time marching, one Newton solve per step (K^{-1} is a Volterra
+    operator, so step n needs only the past). ``method="iteration"``: the paper's Section 5
+    algorithm, a fixed point over the whole history started from the zero-order solution. Both
+    solve the same discrete equations. Raises :class:`ValidityError` when the solution leaves the
+    ansatz's regime (an unbounded or shrinking zone, a negative pressure) and
+    :class:`ConvergenceError` when a solver fails.
+    """
+    t = _check(model, load, t)
+    if method not in ("marching", "iteration"):
+        raise ValueError(f"method = {method!r} is not one of 'marching', 'iteration'")
+    KF = load.K(t, model.chi)
+    y0 = _zero_order_start(model, load, t)
+    if method == "marching":
+        y, A, theta, iterations = _march(model, KF, t, y0, tol, max_iter, load.breakpoints)
+    else:
+        y, A, theta, iterations = _iterate(model, KF, t, y0, tol, max_iter)
+    sol = FirstOrderSolution(model, load, t, method, y[0], y[1], y[2], A,
+                             dict(zip(("20", "22", "40", "42", "44"), theta, strict=True)), iterations)
+    _validate(sol)
+    return sol
+
+
+def _validate(sol: FirstOrderSolution) -> None:
+    rho = sol.perturbation
+    worst = int(np.argmax(rho))
+    if rho[worst] >= PERTURBATION_LIMIT:
+        raise ValidityError(f"at t = {sol.t[worst]:g} the perturbation |eps Q1| / Q0 at the boundary is "
+                            f"{rho[worst]:.3g} >= {PERTURBATION_LIMIT}: the first-order zone is no longer a "
+                            f"bounded perturbation of the ellipse; reduce |eps| (eps = {sol.model.eps:g})")
+    if rho[worst] > PERTURBATION_WARN:
+        warnings.warn(f"first order: the perturbation |eps Q1| / Q0 reaches {rho[worst]:.3g} at t = "
+                      f"{sol.t[worst]:g} (> {PERTURBATION_WARN}); the expansion in eps is doubtful there",
+                      stacklevel=3)
+    R2 = sol.B[:, None] * zone.radius2(sol.beta, sol.model.eps * sol.A)
+    shrink = np.diff(R2, axis=0) < -1e-12 * R2[1:]
+    if np.any(shrink):
+        k = int(np.argmax(np.any(shrink, axis=1))) + 1
+        raise ValidityError(f"the first-order contact zone shrinks at t = {sol.t[k]:g}; the model assumes a "
+                            f"growing zone (monotone)")
+    psi = zone.PSI[::4]
+    fractions = np.array([0.0, 0.5, 0.8, 0.95])
+    r = fractions[:, None] * np.sqrt(zone.radius2(sol.beta[-1], sol.model.eps * sol.A[:, -1], psi))[None, :]
+    b = np.sqrt(sol.B[-1])
+    P = sol.pressure(b * r * np.cos(psi), b * r * np.sin(psi) / sol.beta[-1])
+    if P.min() < -1e-9 * max(P.max(), 1e-300):
+        k = int(np.argmin(P.min(axis=(1, 2))))
+        raise ValidityError(f"the first-order pressure is negative (min {P.min():.3g}) at t = {sol.t[k]:g}; "
+                            f"the ansatz needs P >= 0")
+
+
+def consistency(sol: FirstOrderSolution) -> dict:
+    """Residuals of the paper's extra relations on a first-order solution, relative to their terms.
+
+    ``varepsilon_1``: ``delta - A_10/A_00 - 2 (1 + e2^2) eps F / A_00`` over the first-order zone,
+    relative to delta. ``rel2aaa``: ``2 (1+e2^2) K^2 F - mu K(A_11 - delta A_01)
+    - (eps/2) mu^2 (A_12 - delta A_02)``, relative to its first term. Both vanish at eps = 0 and are
+    consequences of the system up to the order of the approximation.
+    """
+    m, t = sol.model, sol.t
+    F = sol.load(t)
+    A00, A10 = sol.moment(0, 0), sol.moment(1, 0)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        eps1 = np.where(sol.B > 0, (sol.delta - A10 / A00 - 2 * (1 + m.e2**2) * m.eps * F / A00)
+                        / np.where(sol.delta > 0, sol.delta, 1.0), 0.0)
+    KF = sol.load.K(t, m.chi)
+    K2F = volterra.K(KF, t, m.chi)
+    lhs = 2 * (1 + m.e2**2) * K2F
+    rhs = (m.mu * volterra.K(sol.moment(1, 1) - sol.delta * sol.moment(0, 1), t, m.chi)
+           + 0.5 * m.eps * m.mu**2 * (sol.moment(1, 2) - sol.delta * sol.moment(0, 2)))
+    with np.errstate(invalid="ignore", divide="ignore"):
+        rel = np.where(lhs > 0, (lhs - rhs) / np.where(lhs > 0, lhs, 1.0), 0.0)
+    return {"varepsilon_1": eps1, "rel2aaa": rel}
