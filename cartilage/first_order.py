@@ -94,7 +94,12 @@ def _shape(y, theta, model):
     return np.array(_compiled()[0](*y, *theta, model.mu, model.e2))
 
 
-def _update(y, theta, KF, model, where=""):
+def _all_positive(x) -> bool:
+    """Every entry > 0 (a NaN fails); cheap for the scalars of a marching step."""
+    return bool(x.min() > 0) if x.ndim else bool(x > 0)
+
+
+def _update(y, theta, KF, model, when=None):
     """One sweep of the Section 5 algorithm at fixed memory terms: (eta_hat, beta, B) -> new values.
 
     The A's come from the quartic equations with the given (eta_hat, beta, B); then beta, eta_hat
@@ -102,9 +107,14 @@ def _update(y, theta, KF, model, where=""):
     """
     _, beta_sq, eta_hat_of = _compiled()
     A = _shape(y, theta, model)
-    beta_new = np.sqrt(beta_sq(*theta, *A, model.mu, model.e1, model.e2, model.eps))
+    with np.errstate(invalid="ignore"):
+        beta_new = np.sqrt(beta_sq(*theta, *A, model.mu, model.e1, model.e2, model.eps))
     eta_new = eta_hat_of(*theta, *A, beta_new, model.mu, model.eps)
-    I = zone.integral_p(beta_new, model.eps * A, where=where)
+    if not (_all_positive(beta_new) and _all_positive(eta_new)):
+        raise ValidityError(f"the first-order equations have no admissible solution{zone.at(when)}: the x1^2 and x2^2 "
+                            f"equations give no positive beta^2 and eta (the eps terms dominate); reduce |eps| "
+                            f"(eps = {model.eps:g})")
+    I = zone.integral_p(beta_new, model.eps * A, when=when)
     B_new = np.cbrt(KF / (eta_new * I))
     return np.array([eta_new, beta_new, B_new]), A
 
@@ -261,42 +271,42 @@ def _march(model, KF, t, y0, tol, max_iter, kinks):
     theta = np.empty((5, n_t))
     iterations = np.zeros(n_t, dtype=int)
     chi = model.chi
-    if chi > 0:
-        decay, w0, w1 = volterra.K_inv_weights(t, chi)
-    memory, g_prev = np.zeros(5), np.zeros(5)
+    decay, w0, w1 = volterra.K_inv_weights(t, chi) if chi > 0 else (None, None, None)
+    scale = np.maximum(np.abs(y0), 1e-300)
+    # predictor: Lagrange weights of the parabola through steps n-1, n-2, n-3, unless a load kink lies between
+    h0, h1, h2 = (t[3:] - t[2:-1], t[3:] - t[1:-2], t[3:] - t[:-3]) if n_t > 3 else (np.ones(0),) * 3
+    lagrange = np.stack([h1 * h2 / ((h1 - h0) * (h2 - h0)), -h0 * h2 / ((h1 - h0) * (h2 - h1)),
+                         h0 * h1 / ((h2 - h0) * (h2 - h1))], axis=1)
+    smooth = np.concatenate((np.zeros(3, bool), [not np.any((kinks > t[n - 3]) & (kinks < t[n])) for n in
+                                                 range(3, n_t)]))
+    memory, g_prev, no_offset = np.zeros(5), np.zeros(5), np.zeros(5)
     J_inv, rho = None, 0.9  # no observed contraction yet: be conservative
 
     def residual(Y, n, slope, offset):
-        new, _ = _update(Y, slope * _g(Y) + offset, KF[n], model, f" at t = {t[n]:g}")
-        return Y - new
+        return Y - _update(Y, slope * _g(Y) + offset, KF[n], model, t[n])[0]
 
     for n in range(n_t):
         if n == 0 or chi == 0:
-            slope, offset = 1.0, np.zeros(5)
+            slope, offset = 1.0, no_offset
         else:
             slope = 1.0 - chi * w1[n - 1]
             offset = -chi * (decay[n - 1] * memory + w0[n - 1] * g_prev)
-        if n < 3 or np.any((kinks > t[n - 3]) & (kinks < t[n])):
-            current = y0[:, n].copy()  # no smooth history to extrapolate: start from zero order
-        else:  # the parabola through the last three steps
-            h0, h1, h2 = t[n] - t[n - 1], t[n] - t[n - 2], t[n] - t[n - 3]
-            current = (h1 * h2 / ((h1 - h0) * (h2 - h0)) * y[:, n - 1] - h0 * h2 / ((h1 - h0) * (h2 - h1)) * y[:, n - 2]
-                       + h0 * h1 / ((h2 - h0) * (h2 - h1)) * y[:, n - 3])
-        scale = np.maximum(np.abs(y0[:, n]), 1e-300)
+        current = y[:, n - 3:n] @ lagrange[n - 3][::-1] if smooth[n] else y0[:, n].copy()
+        sc = scale[:, n]
         history = []
         for it in range(1, max_iter + 1):
             R = residual(current, n, slope, offset)
-            if J_inv is None or (len(history) > 1 and history[-1] > 1e-2 * history[-2]):
-                h = 1e-7 * np.maximum(np.abs(current), 1e-8 * scale)
+            if J_inv is None or (it > 2 and history[-1] > 0.1 * history[-2]):
+                h = 1e-7 * np.maximum(np.abs(current), 1e-8 * sc)
                 Rh = residual(current[:, None] + np.diag(h), n, slope, offset[:, None])
                 J_inv = np.linalg.inv((Rh - R[:, None]) / h[None, :])
             step = J_inv @ R
             current = current - step
-            history.append(float(np.max(np.abs(step) / scale)))
-            if len(history) > 1:
+            history.append(float(np.max(np.abs(step) / sc)))
+            if it > 1:
                 rho = min(history[-1] / max(history[-2], 1e-300), 0.9)
             # a single step is trusted only if it was already small (the carried rho may not apply)
-            if (rho / (1.0 - rho) * history[-1] < tol and (it > 1 or history[-1] < 1e4 * tol)) \
+            if (rho / (1.0 - rho) * history[-1] < tol and (it > 1 or history[-1] < 1e5 * tol)) \
                     or history[-1] < 1e-3 * tol:
                 break
         else:

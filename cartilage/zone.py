@@ -57,20 +57,25 @@ def gamma(beta, epsA, psi=None):
     return c[0] * c4 + c[1] * cs + c[2] * s4
 
 
-def _root(g, where):
+def at(when) -> str:
+    """`` at t = ...`` for messages, or nothing."""
+    return "" if when is None else f" at t = {when:g}"
+
+
+def _root(g, when):
     disc = 1.0 - 4.0 * g
     if disc.min() <= 0:
         raise ValidityError(
-            f"the first-order contact zone is unbounded{where}: eps Q1 overtakes Q0 on some ray "
+            f"the first-order contact zone is unbounded{at(when)}: eps Q1 overtakes Q0 on some ray "
             f"(4 gamma = {float(np.max(4.0 * g)):.3g} >= 1); the ansatz contact1 needs a small perturbation "
             f"of the ellipse, so reduce |eps|"
         )
     return 2.0 / (1.0 + np.sqrt(disc))
 
 
-def radius2(beta, epsA, psi=None, where=""):
+def radius2(beta, epsA, psi=None, when=None):
     """Squared elliptic radius ``u(psi)`` of the zone boundary; raises :class:`ValidityError` if unbounded."""
-    return _root(gamma(beta, epsA, psi), where)
+    return _root(gamma(beta, epsA, psi), when)
 
 
 def perturbation(beta, epsA):
@@ -78,10 +83,10 @@ def perturbation(beta, epsA):
     return np.max(np.abs(gamma(beta, epsA)), axis=-1)
 
 
-def integral_p(beta, epsA, where=""):
+def integral_p(beta, epsA, when=None):
     """``iint (Q0 + eps Q1)^2 dxi`` over the scaled zone; ``iint p dx`` is ``eta_hat b^6`` times it."""
     g = gamma(beta, epsA)
-    U = _root(g, where)
+    U = _root(g, when)
     # int_0^U (1 - u + g u^2)^2 du; dxi = du dpsi / (2 beta)
     radial = U * (1 - U * (1 - U * ((1 + 2 * g) / 3 - U * g * (0.5 - 0.2 * g * U))))
     return _WEIGHT * radial.sum(axis=-1) / (2.0 * np.asarray(beta, dtype=float))

@@ -1,0 +1,179 @@
+"""The first-order solution (Section 4.2, Section 5): limits, solver agreement, orders, closure, validity."""
+
+import warnings
+
+import numpy as np
+import pytest
+
+from cartilage import ContactModel, RampLoad, StepLoad, TabulatedLoad, first_order, zero_order
+
+LOADS = [StepLoad(1.0), RampLoad(0.5, t_hold=2.0), TabulatedLoad([0, 1, 2, 3, 5], [0.2, 0.4, 0.5, 1.2, 1.3])]
+T = np.linspace(0, 4, 401)
+
+
+def model(eps, e1=0.6, e2=0.8):
+    return ContactModel(e1=e1, e2=e2, mu=2.0, chi=1.0, eps=eps)
+
+
+def slope(x, y):
+    return np.polyfit(np.log(x), np.log(np.abs(y)), 1)[0]
+
+
+@pytest.mark.parametrize("load", LOADS, ids=repr)
+def test_eps_zero_is_the_zero_order_solution_remark_2(load):
+    sol = first_order.solve(model(0.0), load, T)
+    ref = zero_order.solve(model(0.0), load, T)
+    for name in ["b", "beta", "eta", "delta"]:
+        np.testing.assert_allclose(getattr(sol, name), getattr(ref, name), rtol=1e-12, atol=1e-14)
+    np.testing.assert_allclose(sol.area, ref.area, rtol=1e-12)
+
+
+@pytest.mark.parametrize("load", LOADS, ids=repr)
+@pytest.mark.parametrize("eps", [0.03, -0.03])
+def test_marching_and_section_5_iteration_agree(load, eps):
+    a = first_order.solve(model(eps), load, T, method="marching")
+    b = first_order.solve(model(eps), load, T, method="iteration")
+    contact = b.B > 0
+    for name in ["eta_hat", "beta", "B"]:
+        x, y = getattr(a, name)[contact], getattr(b, name)[contact]
+        assert np.max(np.abs(x / y - 1)) < 1e-8, name
+    assert np.max(np.abs(a.A - b.A)) < 1e-8 * np.max(np.abs(b.A))
+    assert np.max(np.abs(a.delta - b.delta)) < 1e-8 * np.max(b.delta)
+
+
+def test_second_order_convergence_in_the_time_step():
+    values = []
+    ns = [50, 100, 200, 400]
+    for n in ns:
+        sol = first_order.solve(model(0.05), RampLoad(0.5, t_hold=2.0), np.linspace(0, 4, n + 1))
+        values.append([sol.delta[-1], sol.b[-1], sol.a22[-1]])
+    values = np.array(values)
+    errors = np.abs(values[:-1] - values[-1])
+    orders = np.log2(errors[:-1] / errors[1:])  # differences to the finest grid
+    assert np.all(orders[-1] > 1.6), orders
+
+
+def eqfp_residual(sol, x1, x2, k, h=2e-3):
+    """Residual of EqFP_new for the returned P^(1) at (x1, x2), time index k, relative to mu delta.
+
+    K Delta P = Delta p (p = K P, the zone grows), so the residual is
+    Delta p - mu (Psi_1 - delta) + eps mu grad Psi_2 . grad P, all by finite differences of the solution.
+    """
+    m = sol.model
+    lap = np.array([-1, 16, -30, 16, -1]) / (12 * h * h)
+    d1 = np.array([1, -8, 0, 8, -1]) / (12 * h)
+    off = np.arange(-2, 3) * h
+    X1 = np.concatenate([x1 + off, np.full(5, x1)])
+    X2 = np.concatenate([np.full(5, x2), x2 + off])
+    q = sol.polynomial(X1, X2)[k]
+    p = np.where(q > 0, sol.eta_hat[k] * sol.B[k] ** 2 * q * q, 0.0)
+    P = sol.pressure(X1, X2, t=[sol.t[k]])[0]
+    grad = 2 * x1 * (d1 @ P[:5]) + 2 * m.e2**2 * x2 * (d1 @ P[5:])
+    r = lap @ p[:5] + lap @ p[5:] - m.mu * (m.Psi1(x1, x2) - sol.delta[k]) + m.eps * m.mu * grad
+    return r / (m.mu * sol.delta[k])
+
+
+def test_residual_of_EqFP_new_is_order_eps_squared_where_the_theta_terms_are_exact():
+    """At a point of the initial zone (in contact since t = 0) the residual is O(eps^2).
+
+    Solving the printed system (eps theta terms of the wrong sign) would leave an O(eps) residual here.
+    A point that entered later sees the theta approximation: O(eps) (see the chapter).
+    """
+    eps = np.array([0.005, 0.01, 0.02, 0.04])
+    inner, outer = [], []
+    for e in eps:
+        sol = first_order.solve(model(e), StepLoad(1.0), T)
+        k = T.size - 1
+        inner.append(eqfp_residual(sol, 0.3 * sol.b[k], 0.2 * sol.b[k] / sol.beta[k], k))
+        outer.append(eqfp_residual(sol, 0.93 * sol.b[k], 0.0, k))
+    assert slope(eps, inner) == pytest.approx(2.0, abs=0.1)
+    assert slope(eps, outer) == pytest.approx(1.0, abs=0.1)
+    assert abs(inner[0]) < 1e-6
+
+
+def test_the_paper_extra_relations_are_consequences_up_to_the_order_of_the_approximation():
+    """varepsilon_1 and rel2aaa on the solution: O(eps^2) before memory builds up, O(eps) later (theta terms)."""
+    eps = np.array([0.005, 0.01, 0.02, 0.04])
+    early, late = [], []
+    for e in eps:
+        c = first_order.consistency(first_order.solve(model(e), StepLoad(1.0), T))
+        early.append([c["varepsilon_1"][1], c["rel2aaa"][1]])
+        late.append([c["varepsilon_1"][-1], c["rel2aaa"][-1]])
+    early, late = np.abs(early), np.abs(late)
+    assert slope(eps, early[:, 0]) == pytest.approx(2.0, abs=0.1)
+    assert slope(eps, early[:, 1]) == pytest.approx(2.0, abs=0.15)
+    assert 0.8 < slope(eps, late[:, 0]) < 1.3
+    assert 0.8 < slope(eps, late[:, 1]) < 1.3
+
+
+def test_force_check_converges_to_the_load():
+    """iint P dx = F (load): K^{-1} of the closure K F = iint p, second order in the step.
+
+    For a step load K F is linear in t, which the product integration of K_inv integrates exactly: the
+    force is then exact up to the spatial quadrature.
+    """
+    ramp, errors = RampLoad(0.5, t_hold=2.0), []
+    for n in [100, 200, 400]:
+        sol = first_order.solve(model(0.05), ramp, np.linspace(0, 4, n + 1))
+        errors.append(abs(sol.force(t=[4.0], n_r=64, n_psi=128)[0] - float(ramp(4.0))))
+    assert errors[-1] < 1e-6
+    assert errors[0] / errors[-1] > 12  # ~16 for second order
+    step = first_order.solve(model(0.05), StepLoad(1.0), np.linspace(0, 4, 101))
+    np.testing.assert_allclose(step.force(t=[0.0, 2.0, 4.0]), 1.0, rtol=1e-6)
+
+
+def test_pressure_at_eps_zero_matches_the_exact_zero_order_pressure():
+    t = np.linspace(0, 4, 801)
+    sol = first_order.solve(model(0.0), StepLoad(1.0), t)
+    ref = zero_order.solve(model(0.0), StepLoad(1.0), t)
+    x1 = np.linspace(-1.0, 1.0, 9) * ref.b[-1]
+    P = sol.pressure(x1, 0.3, t=[1.0, 4.0])
+    np.testing.assert_allclose(P, ref.pressure(x1, 0.3, t=[1.0, 4.0]), atol=2e-5 * ref.eta[0])
+
+
+def test_boundary_is_the_zero_set_of_Q0_plus_eps_Q1():
+    sol = first_order.solve(model(0.05), StepLoad(1.0), T[:50])
+    x1, x2 = sol.boundary(64)
+    k = 30
+    B, be, A, eps = sol.B[k], sol.beta[k], sol.A[:, k], 0.05
+    u1, u2 = x1[k] ** 2 / B, x2[k] ** 2 / B
+    q = 1 - u1 - be**2 * u2 + eps * (A[0] * u1 * u1 + A[1] * u1 * u2 + A[2] * u2 * u2)
+    np.testing.assert_allclose(q, 0.0, atol=1e-13)
+    # a's in the paper's variables: Q1 = a40 x1^4 + ...
+    np.testing.assert_allclose(sol.a40[k] * B**2, A[0], rtol=1e-14)
+
+
+def test_validity_limits():
+    with pytest.raises(first_order.ValidityError, match=r"unbounded at t = 0.*reduce \|eps\|"):
+        first_order.solve(model(0.8), StepLoad(1.0), T)
+    with pytest.raises(first_order.ValidityError, match=r"no admissible solution.*reduce \|eps\|"):
+        first_order.solve(model(-1.0), StepLoad(1.0), T)
+    with pytest.warns(UserWarning, match=r"perturbation .* reaches .* the expansion in eps is doubtful"):
+        first_order.solve(model(0.35), StepLoad(1.0), T)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        first_order.solve(model(0.05), StepLoad(1.0), T)
+
+
+def test_convergence_failure_reports_its_history():
+    with pytest.raises(first_order.ConvergenceError, match=r"did not converge.*residual history: "):
+        first_order.solve(model(0.05), StepLoad(1.0), T, max_iter=1)
+    with pytest.raises(first_order.ConvergenceError, match=r"Section 5 iteration did not converge") as info:
+        first_order.solve(model(-0.3), StepLoad(1.0), T, method="iteration")
+    assert len(info.value.history) > 3
+
+
+def test_bad_input():
+    with pytest.raises(ValueError, match=r"starting at t = 0"):
+        first_order.solve(model(0.05), StepLoad(1.0), [0.5, 1.0])
+    with pytest.raises(ValueError, match=r"method = 'newton' is not one of"):
+        first_order.solve(model(0.05), StepLoad(1.0), T, method="newton")
+    with pytest.raises(ValueError, match=r"non-decreasing \(monotone\)"):
+        first_order.solve(model(0.05), TabulatedLoad([0, 1, 2], [0, 1, 0.5]), T)
+    with pytest.raises(ValueError, match=r"e1 = 1.5 is outside its valid range"):
+        model(0.05, e1=1.5)
+    with pytest.raises(ValueError, match=r"e2 = -1.0 is outside its valid range"):
+        model(0.05, e2=-1.0)
+    sol = first_order.solve(model(0.05), StepLoad(1.0), T[:20])
+    with pytest.raises(ValueError, match=r"t must be times of the solution's grid"):
+        sol.pressure(0.0, 0.0, t=[0.0123])
