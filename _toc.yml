@@ -2,5 +2,6 @@ format: jb-book
 root: book/intro
 chapters:
   - file: book/zero-order
+  - file: book/first-order
   - file: book/errata
   - file: book/bibliography

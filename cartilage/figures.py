@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 from matplotlib.figure import Figure
 
-from . import zero_order
+from . import first_order, zero_order
 from .loads import PiecewiseLinearLoad, RampLoad, StepLoad
 from .model import ContactModel
 
@@ -25,11 +25,16 @@ __all__ = [
     "DEFAULT_MODEL",
     "DEFAULT_STEP",
     "DEFAULT_RAMP",
+    "DEFAULT_FIRST_ORDER",
     "beta0_curve",
     "growing_ellipse",
     "pressure_profiles",
     "approach_and_semi_axis",
     "zero_order_explorer",
+    "first_order_coefficients",
+    "first_order_contours",
+    "eps_sensitivity",
+    "first_order_explorer",
 ]
 
 #: The book's default dimensionless case: a moderately elongated gap (e1 = 0.6).
@@ -37,6 +42,8 @@ DEFAULT_MODEL = ContactModel(e1=0.6, e2=0.8, mu=2.0, chi=1.0)
 DEFAULT_STEP = StepLoad(1.0)
 #: A ramp that reaches the step's force at t = 2 and then holds it.
 DEFAULT_RAMP = RampLoad(0.5, t_hold=2.0)
+#: The default case with tangential displacements, well inside the first order's validity.
+DEFAULT_FIRST_ORDER = ContactModel(e1=0.6, e2=0.8, mu=2.0, chi=1.0, eps=0.05)
 
 
 def beta0_curve(n: int = 200):
@@ -135,12 +142,119 @@ def zero_order_explorer(e1: float = DEFAULT_MODEL.e1, chi: float = DEFAULT_MODEL
     return fig
 
 
+def first_order_coefficients(model: ContactModel = DEFAULT_FIRST_ORDER,
+                             load: PiecewiseLinearLoad = DEFAULT_STEP, t_max: float = 10.0, n: int = 501):
+    """The shape of the first-order zone over time: eps a_ij b^4 (``Q1`` at the scale of the zone) and
+    the perturbation max |eps Q1| / Q0 on the boundary."""
+    sol = first_order.solve(model, load, np.linspace(0.0, t_max, n))
+    fig = Figure(figsize=(9.0, 3.6), layout="constrained")
+    axes = fig.subplots(1, 2)
+    for row, name in zip(model.eps * sol.A, ["a_{40}", "a_{22}", "a_{04}"], strict=True):
+        axes[0].plot(sol.t, row, label=rf"$\varepsilon\,{name}\,b_1^4$")
+    axes[0].set(xlabel="$t$", ylabel="coefficient of $Q_1$ in $x/b_1$")
+    axes[0].legend(fontsize="small")
+    axes[1].plot(sol.t, sol.perturbation)
+    axes[1].axhline(first_order.PERTURBATION_WARN, color="grey", ls=":", lw=1)
+    axes[1].set(xlabel="$t$", ylabel=r"$\max_\Gamma |\varepsilon Q_1| / Q_0$-scale",
+                ylim=(0, max(1.2 * sol.perturbation.max(), 1.1 * first_order.PERTURBATION_WARN)))
+    return fig
+
+
+def _radial_deviation(sol, z, k, phi):
+    """r_1(phi) / r_0(phi) - 1 along physical rays: first-order boundary against the zero-order ellipse."""
+    x1, x2 = sol.boundary(721)
+    angle = np.unwrap(np.arctan2(x2[k], x1[k]))
+    r1 = np.interp(phi, angle, np.hypot(x1[k], x2[k]))
+    r0 = z.b[k] / np.sqrt(np.cos(phi) ** 2 + z.beta[k] ** 2 * np.sin(phi) ** 2)
+    return r1 / r0 - 1.0
+
+
+def first_order_contours(model: ContactModel = DEFAULT_FIRST_ORDER,
+                         load: PiecewiseLinearLoad = DEFAULT_STEP, times=(0.0, 1.0, 10.0)):
+    """The first-order contour ``Q0 + eps Q1 = 0`` against the zero-order ellipse, and their radial difference."""
+    t = np.union1d(np.linspace(0.0, max(times), 401), times)
+    sol = first_order.solve(model, load, t)
+    z = zero_order.solve(ContactModel(model.e1, model.e2, model.mu, model.chi), load, t)
+    fig = Figure(figsize=(9.5, 4.0), layout="constrained")
+    axes = fig.subplots(1, 2)
+    phi = np.linspace(0.0, np.pi / 2, 181)
+    x1, x2 = sol.boundary(241)
+    for time in times:
+        k = int(np.searchsorted(t, time))
+        (line,) = axes[0].plot(x1[k], x2[k], label=f"$t={time:g}$")
+        axes[0].plot(*_ellipse(z.b[k], z.beta[k]), ls="--", lw=0.8, color=line.get_color())
+        axes[1].plot(np.degrees(phi), 100 * _radial_deviation(sol, z, k, phi), color=line.get_color(),
+                     label=f"$t={time:g}$")
+    axes[0].set(xlabel="$x_1$", ylabel="$x_2$", aspect="equal",
+                title=rf"$\varepsilon={model.eps:g}$: first order (solid), zero order (dashed)")
+    axes[0].legend(fontsize="small", loc="upper right")
+    axes[1].axhline(0, color="grey", lw=0.5)
+    axes[1].set(xlabel=r"direction $\varphi$ from the $x_1$ axis (degrees)",
+                ylabel=r"$r_1(\varphi)/r_0(\varphi) - 1$ (%)", xlim=(0, 90))
+    return fig
+
+
+def eps_sensitivity(e1s=(0.3, 0.6, 1.0), e2: float = 0.8, mu: float = 2.0, chi: float = 1.0,
+                    load: PiecewiseLinearLoad = DEFAULT_STEP, eps=(-0.1, -0.05, 0.0, 0.05, 0.1), times=(0.0, 10.0)):
+    """Relative change of the approach and of the contact area against eps, first order vs zero order."""
+    t = np.linspace(0.0, max(times), 201)
+    fig = Figure(figsize=(9.5, 3.8), layout="constrained")
+    axes = fig.subplots(1, 2, sharex=True)
+    for i, e1 in enumerate(e1s):
+        z = zero_order.solve(ContactModel(e1, e2, mu, chi), load, t)
+        rows = [first_order.solve(ContactModel(e1, e2, mu, chi, float(e)), load, t) for e in eps]
+        for time, style in zip(times, ["-", "--"], strict=True):
+            k = int(np.searchsorted(t, time))
+            d = [100 * (r.delta[k] / z.delta[k] - 1) for r in rows]
+            a = [100 * (r.area[k] / z.area[k] - 1) for r in rows]
+            axes[0].plot(eps, d, style, marker=".", color=f"C{i}", label=f"$e_1={e1:g}$, $t={time:g}$")
+            axes[1].plot(eps, a, style, marker=".", color=f"C{i}")
+    axes[0].set_xticks(eps)
+    axes[0].set(xlabel=r"$\varepsilon$", ylabel=r"$\delta^{(1)}/\delta^{(0)} - 1$ (%)")
+    axes[1].set(xlabel=r"$\varepsilon$", ylabel="contact area, first / zero order $- 1$ (%)")
+    axes[0].legend(fontsize="x-small")
+    return fig
+
+
+def first_order_explorer(eps: float = 0.05, e1: float = DEFAULT_MODEL.e1, e2: float = DEFAULT_MODEL.e2,
+                         t: float = 3.0, mu: float = DEFAULT_MODEL.mu, chi: float = DEFAULT_MODEL.chi,
+                         F: float = 1.0, n: int = 301):
+    """The first-order explorer's view at time t under a step load F: contour against the ellipse, pressure
+    along both axes at first and zero order."""
+    grid = np.union1d(np.linspace(0.0, t, n), [t])
+    sol = first_order.solve(ContactModel(e1, e2, mu, chi, eps), StepLoad(F), grid)
+    z = zero_order.solve(ContactModel(e1, e2, mu, chi), StepLoad(F), [t])
+    k = grid.size - 1
+    fig = Figure(figsize=(9.5, 4.0), layout="constrained")
+    axes = fig.subplots(1, 2)
+    x1, x2 = sol.boundary(241)
+    axes[0].plot(x1[k], x2[k], label="first order")
+    axes[0].plot(*_ellipse(z.b[0], z.beta[0]), "--", label="zero order")
+    axes[0].set(xlabel="$x_1$", ylabel="$x_2$", aspect="equal",
+                title=rf"$t={t:g}$, $\varepsilon={eps:g}$, $e_1={e1:g}$, $e_2={e2:g}$")
+    axes[0].legend(fontsize="small", loc="upper right")
+    extent = 1.05 * max(z.b[0], z.b[0] / z.beta[0])
+    x = np.linspace(-extent, extent, 241)
+    axes[1].plot(x, sol.pressure(x, 0.0, t=[grid[k]])[0], color="C0", label="first order, along $x_1$")
+    axes[1].plot(x, sol.pressure(0.0, x, t=[grid[k]])[0], color="C1", label="first order, along $x_2$")
+    axes[1].plot(x, z.pressure(x, 0.0)[0], ":", color="C0", label="zero order")
+    axes[1].plot(x, z.pressure(0.0, x)[0], ":", color="C1")
+    axes[1].set(xlabel="coordinate", ylabel="pressure",
+                title=rf"$\delta^{{(1)}}={sol.delta[k]:.4f}$, $\delta^{{(0)}}={z.delta[0]:.4f}$")
+    axes[1].legend(fontsize="x-small")
+    return fig
+
+
 FIGURES = {
     "beta0_curve": beta0_curve,
     "growing_ellipse": growing_ellipse,
     "pressure_profiles": pressure_profiles,
     "approach_and_semi_axis": approach_and_semi_axis,
     "zero_order_explorer": zero_order_explorer,
+    "first_order_coefficients": first_order_coefficients,
+    "first_order_contours": first_order_contours,
+    "eps_sensitivity": eps_sensitivity,
+    "first_order_explorer": first_order_explorer,
 }
 
 

@@ -50,7 +50,7 @@ from .loads import PiecewiseLinearLoad
 from .model import ContactModel
 from .zone import ValidityError
 
-__all__ = ["FirstOrderSolution", "ConvergenceError", "ValidityError", "solve", "consistency",
+__all__ = ["FirstOrderSolution", "ConvergenceError", "ValidityError", "solve", "consistency", "eqfp_residual",
            "PERTURBATION_LIMIT", "PERTURBATION_WARN"]
 
 #: the zone becomes unbounded when 4 gamma / alpha^2 reaches 1, i.e. the perturbation reaches 1/4
@@ -417,3 +417,26 @@ def consistency(sol: FirstOrderSolution) -> dict:
     with np.errstate(invalid="ignore", divide="ignore"):
         rel = np.where(lhs > 0, (lhs - rhs) / np.where(lhs > 0, lhs, 1.0), 0.0)
     return {"varepsilon_1": eps1, "rel2aaa": rel}
+
+
+def eqfp_residual(sol: FirstOrderSolution, x1: float, x2: float, k: int, h: float = 2e-3) -> float:
+    """Residual of ``EqFP_new`` for the returned P^(1) at (x1, x2) and time index k, relative to mu delta.
+
+    Since the zone grows, ``K Delta P = Delta p`` with ``p = K P``, so the residual is
+    ``Delta p - mu (Psi_1 - delta) + eps mu grad Psi_2 . grad P``: p from the ansatz, P from
+    :meth:`FirstOrderSolution.pressure` (critical times included), derivatives by fourth-order
+    central differences of step h. It measures how well the first-order solution solves the full
+    equation, independently of how it was computed.
+    """
+    m = sol.model
+    lap = np.array([-1, 16, -30, 16, -1]) / (12 * h * h)
+    d1 = np.array([1, -8, 0, 8, -1]) / (12 * h)
+    off = np.arange(-2, 3) * h
+    X1 = np.concatenate([x1 + off, np.full(5, x1)])
+    X2 = np.concatenate([np.full(5, x2), x2 + off])
+    q = sol.polynomial(X1, X2)[k]
+    p = np.where(q > 0, sol.eta_hat[k] * sol.B[k] ** 2 * q * q, 0.0)
+    P = sol.pressure(X1, X2, t=[sol.t[k]])[0]
+    grad = 2 * x1 * (d1 @ P[:5]) + 2 * m.e2**2 * x2 * (d1 @ P[5:])
+    r = lap @ p[:5] + lap @ p[5:] - m.mu * (m.Psi1(x1, x2) - sol.delta[k]) + m.eps * m.mu * grad
+    return r / (m.mu * sol.delta[k])

@@ -87,9 +87,10 @@ LABELS = {
 
 def first_order_symbols():
     """Symbols of the first-order system: unknowns, memory terms theta_{2k,2l} and parameters."""
-    positive = sp.symbols("eta b beta mu e1 e2", positive=True)
-    real = sp.symbols("delta a40 a22 a04 theta20 theta22 theta40 theta42 theta44 eps", real=True)
-    return {str(symbol): symbol for symbol in (*positive, *real)}
+    positive = {name: sp.Symbol(name, positive=True) for name in ("eta", "b", "beta", "mu", "e1", "e2")}
+    real = {name: sp.Symbol(name, real=True) for name in ("delta", "a40", "a22", "a04")}
+    theta = {f"theta{k}": sp.Symbol(f"theta_{k}", real=True) for k in ("20", "22", "40", "42", "44")}
+    return {**positive, **real, **theta, "eps": sp.Symbol("varepsilon", real=True)}
 
 
 def _monomial(x1, x2, name):

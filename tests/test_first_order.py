@@ -53,26 +53,6 @@ def test_second_order_convergence_in_the_time_step():
     assert np.all(orders[-1] > 1.6), orders
 
 
-def eqfp_residual(sol, x1, x2, k, h=2e-3):
-    """Residual of EqFP_new for the returned P^(1) at (x1, x2), time index k, relative to mu delta.
-
-    K Delta P = Delta p (p = K P, the zone grows), so the residual is
-    Delta p - mu (Psi_1 - delta) + eps mu grad Psi_2 . grad P, all by finite differences of the solution.
-    """
-    m = sol.model
-    lap = np.array([-1, 16, -30, 16, -1]) / (12 * h * h)
-    d1 = np.array([1, -8, 0, 8, -1]) / (12 * h)
-    off = np.arange(-2, 3) * h
-    X1 = np.concatenate([x1 + off, np.full(5, x1)])
-    X2 = np.concatenate([np.full(5, x2), x2 + off])
-    q = sol.polynomial(X1, X2)[k]
-    p = np.where(q > 0, sol.eta_hat[k] * sol.B[k] ** 2 * q * q, 0.0)
-    P = sol.pressure(X1, X2, t=[sol.t[k]])[0]
-    grad = 2 * x1 * (d1 @ P[:5]) + 2 * m.e2**2 * x2 * (d1 @ P[5:])
-    r = lap @ p[:5] + lap @ p[5:] - m.mu * (m.Psi1(x1, x2) - sol.delta[k]) + m.eps * m.mu * grad
-    return r / (m.mu * sol.delta[k])
-
-
 def test_residual_of_EqFP_new_is_order_eps_squared_where_the_theta_terms_are_exact():
     """At a point of the initial zone (in contact since t = 0) the residual is O(eps^2).
 
@@ -84,8 +64,8 @@ def test_residual_of_EqFP_new_is_order_eps_squared_where_the_theta_terms_are_exa
     for e in eps:
         sol = first_order.solve(model(e), StepLoad(1.0), T)
         k = T.size - 1
-        inner.append(eqfp_residual(sol, 0.3 * sol.b[k], 0.2 * sol.b[k] / sol.beta[k], k))
-        outer.append(eqfp_residual(sol, 0.93 * sol.b[k], 0.0, k))
+        inner.append(first_order.eqfp_residual(sol, 0.3 * sol.b[k], 0.2 * sol.b[k] / sol.beta[k], k))
+        outer.append(first_order.eqfp_residual(sol, 0.93 * sol.b[k], 0.0, k))
     assert slope(eps, inner) == pytest.approx(2.0, abs=0.1)
     assert slope(eps, outer) == pytest.approx(1.0, abs=0.1)
     assert abs(inner[0]) < 1e-6
