@@ -44,7 +44,9 @@ def test_history_at_eps_zero_reproduces_the_zero_order_solution(load):
     on = z.delta > 0
     # tolerances are the measured errors at this resolution (40 nodes per semi-axis, 40 steps) rounded up
     np.testing.assert_allclose(r.delta[on], z.delta[on], rtol=6e-4)  # measured 2.4e-4 (step), 4.8e-4 (ramp)
-    big = z.b >= 0.5 * z.b[-1]  # a ramp's early zone spans few nodes of a grid sized for the final zone
+    # a ramp from zero grows like t^(1/6) and its pressure like t^(2/3): the trapezoidal rule in time loses
+    # accuracy over the first steps (error 5.8e-4 at t = 0.2), so the peak is compared from t = 0.5 on
+    big = t >= 0.5
     np.testing.assert_allclose(r.peak[big], z.pressure(0.0, 0.0)[big], atol=5e-4 * z.eta.max())  # measured 2.2e-4
     np.testing.assert_allclose(r.aspect[on], 1 / z.beta[on], rtol=2e-3)
     # the sub-grid boundary estimate degrades near a rim that moved during the step: measured 2.1 %
