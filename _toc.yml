@@ -3,5 +3,6 @@ root: book/intro
 chapters:
   - file: book/zero-order
   - file: book/first-order
+  - file: book/verification
   - file: book/errata
   - file: book/bibliography

@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 from matplotlib.figure import Figure
 
-from . import first_order, zero_order
+from . import first_order, reference, verification, zero_order
 from .loads import PiecewiseLinearLoad, RampLoad, StepLoad
 from .model import ContactModel
 
@@ -35,6 +35,8 @@ __all__ = [
     "first_order_contours",
     "eps_sensitivity",
     "first_order_explorer",
+    "asymptotic_errors",
+    "theta_effect",
 ]
 
 #: The book's default dimensionless case: a moderately elongated gap (e1 = 0.6).
@@ -245,6 +247,58 @@ def first_order_explorer(eps: float = 0.05, e1: float = DEFAULT_MODEL.e1, e2: fl
     return fig
 
 
+def asymptotic_errors(data, quantity: str = "delta", early: int = 1, late: int = -1):
+    """Errors of the zero-order (dashed) and first-order (solid) approximations against eps, one panel per
+    gap shape, from the stored verification runs (:mod:`cartilage.verification`)."""
+    t = data["t"]
+    fig = Figure(figsize=(10.0, 3.6), layout="constrained")
+    axes = fig.subplots(1, len(verification.CASES), sharey=True)
+    series = [("step", early, "C0"), ("step", late, "C1"), ("ramp", late, "C2")]
+    for ax, case in zip(axes, verification.CASES, strict=True):
+        for load, k, color in series:
+            eps, e0, e1 = verification.errors(data, case, load, quantity, k)
+            label = f"{load}, $t={t[k]:g}$"
+            if np.all(e0 > 0):
+                ax.loglog(eps, e0, "--", color=color, marker="o", ms=3)
+            if np.all(e1 > 0):
+                ax.loglog(eps, e1, "-", color=color, marker="s", ms=3, label=label)
+        ref = np.array([eps[0], eps[-1]])
+        ax.loglog(ref, 3e-2 * ref, ":", color="grey", lw=1)
+        ax.loglog(ref, 3e-1 * ref**2, ":", color="black", lw=1)
+        ax.set(title=case, xlabel=r"$\varepsilon$")
+        ax.set_xticks(eps, labels=[f"{e:g}" for e in eps])
+        ax.minorticks_off()
+    axes[0].set(ylabel=f"relative error of {quantity}")
+    axes[0].legend(fontsize="x-small", title="first order (solid), zero order (dashed)", title_fontsize="x-small")
+    return fig
+
+
+def theta_effect(model: ContactModel = DEFAULT_FIRST_ORDER, load: PiecewiseLinearLoad = DEFAULT_STEP,
+                 t_max: float = 4.0, steps: int = 40, nodes: int = 40):
+    """The eps-increment of the pressure along the x1 axis at t_max: numerical reference against first order.
+
+    ``P(eps) - P(0)`` from the reference on one grid, and ``P^(1) - P^(0)`` from the asymptotics; the rim
+    that entered the zone after t = 0 is where the theta approximation acts.
+    """
+    t = np.linspace(0.0, t_max, steps + 1)
+    ref = reference.solve(model, load, t, nodes=nodes)
+    ref0 = reference.solve(ContactModel(model.e1, model.e2, model.mu, model.chi), load, t, grid=ref.grid)
+    f = first_order.solve(model, load, np.linspace(0.0, t_max, 10 * steps + 1))
+    z = zero_order.solve(ContactModel(model.e1, model.e2, model.mu, model.chi), load, t)
+    x1 = ref.grid.x1
+    fig = Figure(figsize=(9.0, 3.8), layout="constrained")
+    ax = fig.subplots()
+    ax.plot(x1, (ref.P[-1, :, 0] - ref0.P[-1, :, 0]) / model.eps, "k.", ms=4, label="numerical reference")
+    asym = (f.pressure(x1, 0.0, t=[t_max])[0] - z.pressure(x1, 0.0)[-1]) / model.eps
+    ax.plot(x1, asym, "-", label="first order")
+    ax.axvline(float(z.b[0]), color="grey", ls=":", lw=1)
+    ax.text(float(z.b[0]), ax.get_ylim()[1], " edge of the zone at t = 0", va="top", fontsize="small")
+    ax.set(xlabel="$x_1$ ($x_2 = 0$)", ylabel=r"$[P(\varepsilon) - P(0)] / \varepsilon$",
+           title=rf"$t={t_max:g}$, $\varepsilon={model.eps:g}$, $e_1={model.e1:g}$, $e_2={model.e2:g}$")
+    ax.legend(fontsize="small")
+    return fig
+
+
 FIGURES = {
     "beta0_curve": beta0_curve,
     "growing_ellipse": growing_ellipse,
@@ -255,6 +309,7 @@ FIGURES = {
     "first_order_contours": first_order_contours,
     "eps_sensitivity": eps_sensitivity,
     "first_order_explorer": first_order_explorer,
+    "theta_effect": theta_effect,
 }
 
 
@@ -266,6 +321,10 @@ def main(argv=None) -> int:
         fig = make()
         fig.savefig(out / f"{name}.png", dpi=120)
         print(out / f"{name}.png")
+    data, _ = verification.load(Path(__file__).resolve().parent.parent / "book" / "data")
+    for quantity in ("delta", "peak", "aspect"):
+        asymptotic_errors(data, quantity).savefig(out / f"asymptotic_errors_{quantity}.png", dpi=120)
+        print(out / f"asymptotic_errors_{quantity}.png")
     return 0
 
 

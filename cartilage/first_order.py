@@ -215,7 +215,9 @@ class FirstOrderSolution:
             keep = np.arange(self.t.size)
         else:
             t = np.atleast_1d(np.asarray(t, dtype=float))
-            keep = np.minimum(np.searchsorted(self.t, t), self.t.size - 1)
+            right = np.minimum(np.searchsorted(self.t, t), self.t.size - 1)
+            left = np.maximum(right - 1, 0)
+            keep = np.where(np.abs(self.t[left] - t) < np.abs(self.t[right] - t), left, right)  # nearest grid time
             if not np.allclose(self.t[keep], t, rtol=0, atol=1e-12 * max(1.0, self.t[-1])):
                 raise ValueError("pressure: t must be times of the solution's grid (K^{-1} is applied on it)")
         q = self.polynomial(x1, x2)

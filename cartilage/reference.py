@@ -64,7 +64,10 @@ class CoarseGridWarning(UserWarning):
 
 @dataclass(frozen=True)
 class Grid:
-    """Nodes ``x1 = i h1`` (i < n1), ``x2 = j h2`` (j < n2) of the quarter rectangle; P = 0 at x1 = n1 h1, x2 = n2 h2."""
+    """Nodes ``x1 = i h1`` (i < n1), ``x2 = j h2`` (j < n2) of the quarter rectangle.
+
+    P = 0 at x1 = n1 h1 and at x2 = n2 h2.
+    """
 
     n1: int
     n2: int
@@ -266,7 +269,8 @@ def _check(model, load, t):
         raise TypeError("load must be a cartilage.loads load (StepLoad, RampLoad, TabulatedLoad)")
     t = np.atleast_1d(np.asarray(t, dtype=float))
     if t.ndim != 1 or t[0] != 0.0 or np.any(np.diff(t) <= 0) or not np.all(np.isfinite(t)):
-        raise ValueError("t must be a strictly increasing time grid starting at t = 0 (the memory integral starts there)")
+        raise ValueError("t must be a strictly increasing time grid starting at t = 0 "
+                         "(the memory integral starts there)")
     return t
 
 

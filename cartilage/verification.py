@@ -1,0 +1,156 @@
+"""Asymptotics against numerics: the runs behind the verification chapter, their storage and their errors.
+
+For each gap shape (e1, e2), load history and eps, the numerical reference (:mod:`cartilage.reference`)
+is solved at eps and at eps = 0 on the same grid and time steps, and the zero- and first-order
+approximations on the same times. Errors are measured on increments,
+
+    zero order:  e0 = | q_ref(eps) - q_ref(0) |
+    first order: e1 = | (q_1(eps) - q_0) - (q_ref(eps) - q_ref(0)) |
+
+(both relative to q_ref(0)), so that the reference's discretisation error, nearly the same at eps and
+at 0, cancels: what remains is the error of the asymptotics. The quantities are the approach delta,
+the contact area, the peak pressure P(0, t) and the shape of the pressure distribution,
+``sqrt(iint x2^2 P / iint x1^2 P)`` (1/beta0 at zero order), each over time.
+
+The runs take about a minute, so the chapter loads them from ``book/data/verification.npz``
+(inputs in ``book/data/verification.json``). Regenerate with::
+
+    python -m cartilage.verification book/data
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+import warnings
+from pathlib import Path
+
+import numpy as np
+
+from . import first_order, reference, zero_order
+from .loads import RampLoad, StepLoad
+from .model import ContactModel
+
+__all__ = ["CASES", "LOADS", "EPS", "QUANTITIES", "SETTINGS", "run", "run_case", "save", "load", "errors", "slope",
+           "COMMAND"]
+
+CASES = {"e1=0.6, e2=0.8": (0.6, 0.8), "e1=1, e2=1": (1.0, 1.0), "e1=0.3, e2=1": (0.3, 1.0)}
+LOADS = {"step": StepLoad(1.0), "ramp": RampLoad(0.5, t_hold=2.0)}
+EPS = (0.01, 0.02, 0.04, 0.08)
+QUANTITIES = ("delta", "area", "peak", "aspect")
+#: mu, chi, the time grid of the reference, its resolution, and the first order's finer time grid
+SETTINGS = {"mu": 2.0, "chi": 1.0, "t_max": 4.0, "steps": 40, "nodes": 48, "first_order_refine": 10}
+COMMAND = "python -m cartilage.verification book/data"
+
+
+def _times(settings):
+    return np.linspace(0.0, settings["t_max"], settings["steps"] + 1)
+
+
+def _pressure_measures(P, grid, weights):
+    """Peak and shape (sqrt of the ratio of second moments) of pressures P (times, nodes) on a quarter grid."""
+    X1, X2 = grid.mesh()
+    m1 = P @ (weights * X1.ravel() ** 2)
+    m2 = P @ (weights * X2.ravel() ** 2)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        aspect = np.sqrt(np.where(m1 > 0, m2 / m1, 0.0))
+    return aspect
+
+
+def run_case(e1, e2, load, eps, settings=SETTINGS):
+    """Reference and first-order quantities over time for one (e1, e2, load, eps): dict of arrays."""
+    t = _times(settings)
+    model = ContactModel(e1, e2, settings["mu"], settings["chi"], eps)
+    ref = reference.solve(model, load, t, nodes=settings["nodes"])
+    out = {"ref_" + q: v for q, v in zip(QUANTITIES, (ref.delta, ref.area, ref.peak, ref.aspect), strict=True)}
+    fine = np.linspace(0.0, settings["t_max"], settings["steps"] * settings["first_order_refine"] + 1)
+    every = settings["first_order_refine"]
+    if eps == 0.0:
+        z = zero_order.solve(model, load, t)
+        X1, X2 = ref.grid.mesh()
+        P = z.pressure(X1.ravel(), X2.ravel())
+        values = (z.delta, z.area, z.pressure(0.0, 0.0), _pressure_measures(P, ref.grid, ref.grid.weights()))
+    else:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", UserWarning)  # the perturbation warning: recorded below instead
+            f = first_order.solve(model, load, fine)
+        X1, X2 = ref.grid.mesh()
+        P = f.pressure(X1.ravel(), X2.ravel(), t=t)
+        values = (f.delta[::every], f.area[::every], f.pressure(0.0, 0.0, t=t),
+                  _pressure_measures(P, ref.grid, ref.grid.weights()))
+        out["perturbation"] = f.perturbation[::every]
+    out.update({"asym_" + q: v for q, v in zip(QUANTITIES, values, strict=True)})
+    return out
+
+
+def run(settings=SETTINGS, cases=CASES, loads=LOADS, eps=EPS, progress=None):
+    """All runs: {"<case>|<load>|<eps>": {quantity arrays}} plus the time grid under "t"."""
+    data = {"t": _times(settings)}
+    for case, (e1, e2) in cases.items():
+        for name, load in loads.items():
+            for e in (0.0, *eps):
+                key = f"{case}|{name}|{e:g}"
+                data[key] = run_case(e1, e2, load, e, settings)
+                if progress:
+                    progress(key)
+    return data
+
+
+def save(data, folder, settings=SETTINGS):
+    """Write ``verification.npz`` and ``verification.json`` (the inputs and the command) into folder."""
+    folder = Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    flat = {"t": data["t"]}
+    for key, values in data.items():
+        if key != "t":
+            flat.update({f"{key}|{q}": v for q, v in values.items()})
+    np.savez_compressed(folder / "verification.npz", **flat)
+    inputs = {"settings": settings, "cases": CASES, "loads": {k: repr(v) for k, v in LOADS.items()},
+              "eps": list(EPS), "quantities": list(QUANTITIES), "command": COMMAND,
+              "note": "errors are measured on increments over eps = 0; see cartilage/verification.py"}
+    (folder / "verification.json").write_text(json.dumps(inputs, indent=2) + "\n")
+
+
+def load(folder):
+    """Read what :func:`save` wrote: (data, inputs)."""
+    folder = Path(folder)
+    inputs = json.loads((folder / "verification.json").read_text())
+    with np.load(folder / "verification.npz") as flat:
+        data = {"t": flat["t"]}
+        for key in flat.files:
+            if key == "t":
+                continue
+            run_key, quantity = key.rsplit("|", 1)
+            data.setdefault(run_key, {})[quantity] = flat[key]
+    return data, inputs
+
+
+def errors(data, case, load_name, quantity, k, eps=EPS):
+    """(eps, e0, e1) at time index k: zero- and first-order errors relative to the reference at eps = 0."""
+    base = data[f"{case}|{load_name}|0"]
+    ref0, asym0 = base["ref_" + quantity][k], base["asym_" + quantity][k]
+    e0, e1 = [], []
+    for e in eps:
+        run_ = data[f"{case}|{load_name}|{e:g}"]
+        increment = run_["ref_" + quantity][k] - ref0
+        e0.append(abs(increment) / abs(ref0))
+        e1.append(abs((run_["asym_" + quantity][k] - asym0) - increment) / abs(ref0))
+    return np.array(eps), np.array(e0), np.array(e1)
+
+
+def slope(eps, err):
+    """Least-squares slope of log(err) against log(eps): the measured order."""
+    return float(np.polyfit(np.log(eps), np.log(err), 1)[0])
+
+
+def main(argv=None) -> int:
+    argv = sys.argv[1:] if argv is None else argv
+    folder = Path(argv[0] if argv else "book/data")
+    data = run(progress=lambda key: print("done", key, flush=True))
+    save(data, folder)
+    print("wrote", folder / "verification.npz", "and", folder / "verification.json")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
