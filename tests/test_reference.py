@@ -5,7 +5,7 @@ import warnings
 import numpy as np
 import pytest
 
-from cartilage import ContactModel, RampLoad, StepLoad, reference, zero_order
+from cartilage import ContactModel, RampLoad, StepLoad, reference, volterra, zero_order
 from cartilage.reference import Grid
 
 M0 = ContactModel(e1=0.6, e2=0.8, mu=2.0, chi=1.0)
@@ -91,25 +91,30 @@ def test_identity_delta01_holds_on_the_numerical_solution_at_eps_nonzero():
     assert abs(residual[-1]) < 5e-3
 
 
-def test_identity_rel1_holds_on_the_numerical_solution_at_eps_nonzero():
-    """2 (1 + e2^2) K F = mu (A_11 - delta A_01) + (mu eps / 2) M^(2) P (rel1).
+def test_identity_rel1_holds_and_Psi_j_as_printed_does_not():
+    """2 (1 + e2^2) K F = mu (A_11 - delta A_01) + (mu eps / 2) M^(2) P (rel1) holds on the numerical solution.
 
     M^(2) P = iint Psi_2^2 Delta P = iint P Delta(Psi_2^2) over the plane (Green, Bound1, Bound2), which the
-    trapezoidal rule integrates at second order.
+    trapezoidal rule integrates at second order. Psi_j as printed (for j = 1) puts K in front of M^(2) P; that
+    version of the identity does not converge to zero (erratum Psi_j).
     """
     m = ContactModel(e1=0.6, e2=0.8, mu=2.0, chi=1.0, eps=0.1)
     t = np.linspace(0, 2, 11)
-    residual = []
+    residual, printed = [], []
     for nodes in [20, 40, 80]:
         r = reference.solve(m, StepLoad(1.0), t, nodes=nodes)
         k = t.size - 1
         X1, X2 = r.grid.mesh()
         lap_psi2_sq = 8 * X1**2 + 8 * m.e2**4 * X2**2 + 4 * (1 + m.e2**2) * m.Psi2(X1, X2)
-        M2 = r.integrate(r.P[k] * lap_psi2_sq)
-        rhs = m.mu * (r.moment(1, 1, k) - r.delta[k] * r.moment(0, 1, k)) + 0.5 * m.mu * m.eps * M2
-        residual.append(rhs / (2 * (1 + m.e2**2) * StepLoad(1.0).K(t[k], m.chi)) - 1)
+        M2 = r.integrate(r.P * lap_psi2_sq)  # at every time
+        base = m.mu * (r.moment(1, 1, k) - r.delta[k] * r.moment(0, 1, k))
+        lhs = 2 * (1 + m.e2**2) * StepLoad(1.0).K(t[k], m.chi)
+        residual.append((base + 0.5 * m.mu * m.eps * M2[k]) / lhs - 1)
+        printed.append((base + 0.5 * m.mu * m.eps * volterra.K(M2, t, m.chi)[k]) / lhs - 1)
     assert np.all(order(residual) > 1.8)  # measured 2.2, 2.3
     assert abs(residual[-1]) < 3e-2
+    extrapolated = printed[-1] - (printed[-2] - printed[-1]) / 3  # Richardson, second order
+    assert extrapolated > 0.1  # measured 0.16: the printed form is off by (mu eps / 2) chi int M^(2)
 
 
 def test_robustness_domain_convergence_coarse_grid_and_input():
