@@ -196,25 +196,35 @@ def first_order_contours(model: ContactModel = DEFAULT_FIRST_ORDER,
     return fig
 
 
-def eps_sensitivity(e1s=(0.3, 0.6, 1.0), e2: float = 0.8, mu: float = 2.0, chi: float = 1.0,
-                    load: PiecewiseLinearLoad = DEFAULT_STEP, eps=(-0.1, -0.05, 0.0, 0.05, 0.1), times=(0.0, 10.0)):
-    """Relative change of the approach and of the contact area against eps, first order vs zero order."""
+def eps_sensitivity(e1s=(0.3, 0.6, 1.0), e2s=(0.5, 1.0, 1.5), e1: float = 0.6, e2: float = 0.8, mu: float = 2.0,
+                    chi: float = 1.0, load: PiecewiseLinearLoad = DEFAULT_STEP, eps=(-0.1, -0.05, 0.0, 0.05, 0.1),
+                    times=(0.0, 10.0)):
+    """Relative change of delta, b and beta against eps, first order over zero order.
+
+    Top row: several e1 at e2 = ``e2``; bottom row: several e2 at e1 = ``e1`` (eps limited to |eps| <= 0.05
+    there, where the larger e2 keeps the first-order zone a small perturbation). Solid: t = times[0]; dashed:
+    t = times[1].
+    """
     t = np.linspace(0.0, max(times), 201)
-    fig = Figure(figsize=(9.5, 3.8), layout="constrained")
-    axes = fig.subplots(1, 2, sharex=True)
-    for i, e1 in enumerate(e1s):
-        z = zero_order.solve(ContactModel(e1, e2, mu, chi), load, t)
-        rows = [first_order.solve(ContactModel(e1, e2, mu, chi, float(e)), load, t) for e in eps]
-        for time, style in zip(times, ["-", "--"], strict=True):
-            k = int(np.searchsorted(t, time))
-            d = [100 * (r.delta[k] / z.delta[k] - 1) for r in rows]
-            a = [100 * (r.area[k] / z.area[k] - 1) for r in rows]
-            axes[0].plot(eps, d, style, marker=".", color=f"C{i}", label=f"$e_1={e1:g}$, $t={time:g}$")
-            axes[1].plot(eps, a, style, marker=".", color=f"C{i}")
-    axes[0].set_xticks(eps)
-    axes[0].set(xlabel=r"$\varepsilon$", ylabel=r"$\delta^{(1)}/\delta^{(0)} - 1$ (%)")
-    axes[1].set(xlabel=r"$\varepsilon$", ylabel="contact area, first / zero order $- 1$ (%)")
-    axes[0].legend(fontsize="x-small")
+    fig = Figure(figsize=(10.0, 6.4), layout="constrained")
+    axes = fig.subplots(2, 3, sharex="row")
+    rows = [[(e, e2) for e in e1s], [(e1, e) for e in e2s]]
+    eps_rows = [np.array(eps), np.array([e for e in eps if abs(e) <= 0.05])]
+    labels = [lambda a, b: f"$e_1={a:g}$", lambda a, b: f"$e_2={b:g}$"]
+    for row, (pairs, eps_values, label) in enumerate(zip(rows, eps_rows, labels, strict=True)):
+        for i, (a, b) in enumerate(pairs):
+            z = zero_order.solve(ContactModel(a, b, mu, chi), load, t)
+            sols = [first_order.solve(ContactModel(a, b, mu, chi, float(e)), load, t) for e in eps_values]
+            for time, style in zip(times, ["-", "--"], strict=True):
+                k = int(np.searchsorted(t, time))
+                for ax, name in zip(axes[row], ["delta", "b", "beta"], strict=True):
+                    change = [100 * (getattr(s, name)[k] / getattr(z, name)[k] - 1) for s in sols]
+                    ax.plot(eps_values, change, style, marker=".", color=f"C{i}",
+                            label=f"{label(a, b)}, $t={time:g}$" if name == "delta" else None)
+        for ax, name in zip(axes[row], [r"\delta", "b", r"\beta"], strict=True):
+            ax.set(xlabel=r"$\varepsilon$", ylabel=rf"${name}^{{(1)}}/{name}^{{(0)}} - 1$ (%)")
+            ax.set_xticks(eps_values)
+        axes[row, 0].legend(fontsize="x-small")
     return fig
 
 
