@@ -45,7 +45,7 @@ from functools import lru_cache
 import numpy as np
 import sympy as sp
 
-from . import symbolic, volterra, zero_order, zone
+from . import inputs, symbolic, volterra, zero_order, zone
 from .loads import PiecewiseLinearLoad
 from .model import ContactModel
 from .zone import ValidityError
@@ -244,17 +244,6 @@ class FirstOrderSolution:
         return np.array(out)
 
 
-def _check(model, load, t):
-    if not isinstance(model, ContactModel):
-        raise TypeError("model must be a cartilage.ContactModel")
-    if not isinstance(load, PiecewiseLinearLoad):
-        raise TypeError("load must be a cartilage.loads load (StepLoad, RampLoad, TabulatedLoad)")
-    t = np.atleast_1d(np.asarray(t, dtype=float))
-    if t.ndim != 1 or t.size < 1 or t[0] != 0.0 or np.any(np.diff(t) <= 0) or not np.all(np.isfinite(t)):
-        raise ValueError("t must be a strictly increasing time grid starting at t = 0 (the memory terms start there)")
-    return t
-
-
 def _zero_order_start(model, load, t):
     z = zero_order.solve(model, load, t)
     return np.stack([zero_order.eta0(np.ones_like(t), model), z.beta, z.b**2])
@@ -354,7 +343,7 @@ def solve(model: ContactModel, load: PiecewiseLinearLoad, t, method: str = "marc
     ansatz's regime (an unbounded or shrinking zone, a negative pressure) and
     :class:`ConvergenceError` when a solver fails.
     """
-    t = _check(model, load, t)
+    t = inputs.check(model, load, t, from_zero=True)
     if method not in ("marching", "iteration"):
         raise ValueError(f"method = {method!r} is not one of 'marching', 'iteration'")
     KF = load.K(t, model.chi)

@@ -36,7 +36,7 @@ import numpy as np
 import scipy.sparse as sparse
 import scipy.sparse.linalg as splinalg
 
-from . import zero_order
+from . import inputs, zero_order
 from .loads import PiecewiseLinearLoad
 from .model import ContactModel
 
@@ -262,18 +262,6 @@ class ReferenceSolution:
         return x1, x2, P
 
 
-def _check(model, load, t):
-    if not isinstance(model, ContactModel):
-        raise TypeError("model must be a cartilage.ContactModel")
-    if not isinstance(load, PiecewiseLinearLoad):
-        raise TypeError("load must be a cartilage.loads load (StepLoad, RampLoad, TabulatedLoad)")
-    t = np.atleast_1d(np.asarray(t, dtype=float))
-    if t.ndim != 1 or t[0] != 0.0 or np.any(np.diff(t) <= 0) or not np.all(np.isfinite(t)):
-        raise ValueError("t must be a strictly increasing time grid starting at t = 0 "
-                         "(the memory integral starts there)")
-    return t
-
-
 def default_grid(model: ContactModel, load: PiecewiseLinearLoad, t_max: float, nodes: int, margin: float = 1.3):
     """A grid whose rectangle holds the zero-order zone at t_max with a margin, ``nodes`` per x1 semi-axis."""
     z = zero_order.solve(ContactModel(model.e1, model.e2, model.mu, model.chi), load, [t_max])
@@ -290,7 +278,7 @@ def solve(model: ContactModel, load: PiecewiseLinearLoad, t, nodes: int = 40, gr
     ``grid``. If the contact zone reaches the edge of the rectangle, the rectangle is enlarged by half
     and the solve restarted (``grow=True``, at most three times) or :class:`DomainError` is raised.
     """
-    t = _check(model, load, t)
+    t = inputs.check(model, load, t, from_zero=True)
     if not (isinstance(nodes, int | np.integer) and nodes >= 4):
         raise ValueError(f"nodes = {nodes!r} is outside its valid range: an integer >= 4")
     grid = default_grid(model, load, float(t[-1]), nodes) if grid is None else grid

@@ -40,6 +40,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from . import inputs
 from .loads import PiecewiseLinearLoad
 from .model import ContactModel
 
@@ -87,17 +88,6 @@ def delta0(b, model: ContactModel):
     return (1.0 + beta * beta) / (3.0 + beta * beta) * np.asarray(b, dtype=float) ** 2
 
 
-def _check_times(t) -> np.ndarray:
-    t = np.atleast_1d(np.asarray(t, dtype=float))
-    if t.ndim != 1 or t.size == 0:
-        raise ValueError("t must be a non-empty 1-D array of times")
-    if np.any(~np.isfinite(t)) or np.any(t < 0):
-        raise ValueError("t is outside its valid range: times must be finite and >= 0")
-    if np.any(np.diff(t) <= 0):
-        raise ValueError("t must be strictly increasing")
-    return t
-
-
 @dataclass(frozen=True)
 class ZeroOrderSolution:
     """The zero-order solution on a time grid; arrays are indexed like ``t``.
@@ -138,7 +128,7 @@ class ZeroOrderSolution:
         (``pressure``). ``t`` defaults to the solution's time grid; any
         non-negative times are allowed, the solution being closed form.
         """
-        times = self.t if t is None else _check_times(t)
+        times = self.t if t is None else inputs.times(t)
         x1, x2 = np.broadcast_arrays(np.asarray(x1, dtype=float), np.asarray(x2, dtype=float))
         beta = float(self.beta[0])
         s_all = x1**2 + beta**2 * x2**2
@@ -238,11 +228,7 @@ def solve(model: ContactModel, load: PiecewiseLinearLoad, t) -> ZeroOrderSolutio
     :class:`~cartilage.loads.PiecewiseLinearLoad` guarantees. ``model.e2`` and
     ``model.eps`` are not used: the zero-order solution does not depend on them.
     """
-    if not isinstance(model, ContactModel):
-        raise TypeError("model must be a cartilage.ContactModel")
-    if not isinstance(load, PiecewiseLinearLoad):
-        raise TypeError("load must be a cartilage.loads load (StepLoad, RampLoad, TabulatedLoad)")
-    t = _check_times(t)
+    t = inputs.check(model, load, t)
     KF = load.K(t, model.chi)
     b = b0_from_KF(KF, model)
     beta = np.full_like(t, float(beta0(model.e1)))

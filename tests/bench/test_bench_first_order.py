@@ -4,21 +4,11 @@ Both are timed in the same run, best of 5, after the one-off sympy compilation; 
 reported as a ratio to the marching.
 """
 
-import time
-
 import numpy as np
 import pytest
+from timing import best_of
 
 from cartilage import ContactModel, RampLoad, StepLoad, first_order
-
-
-def best_of(fn, repeat=5):
-    times = []
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t0)
-    return min(times)
 
 
 @pytest.mark.bench

@@ -6,20 +6,15 @@
 * the speed-up of the asymptotic solutions over the reference at equal accuracy, side by side.
 """
 
-import time
-
 import numpy as np
 import pytest
+from timing import timed
 
 from cartilage import ContactModel, StepLoad, first_order, reference, zero_order
 
 M0 = ContactModel(0.6, 0.8, 2.0, 1.0)
 
 
-def timed(fn):
-    t0 = time.perf_counter()
-    out = fn()
-    return out, time.perf_counter() - t0
 
 
 @pytest.mark.bench

@@ -5,21 +5,11 @@ ratio to a reference computation measured in the same run (a numpy pass over the
 these machines are noisy.
 """
 
-import time
-
 import numpy as np
 import pytest
+from timing import best_of
 
 from cartilage import ContactModel, RampLoad, StepLoad, zero_order
-
-
-def best_of(fn, repeat=7):
-    times = []
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t0)
-    return min(times)
 
 
 @pytest.mark.bench
@@ -39,7 +29,7 @@ def test_solve_and_pressure_time(load):
     def reference():  # one exp, one power and one product over the same number of values
         return np.exp(-X) * X**2.5 + X
 
-    elapsed, ref = best_of(run), best_of(reference)
+    elapsed, ref = best_of(run, 7), best_of(reference, 7)
     print(f"\n{load!r}: solve(10^4 times) + pressure(200x200, 10 instants) = {1e3 * elapsed:.1f} ms "
           f"(best of 7); {elapsed / ref:.1f}x a 4e5-value numpy pass ({1e3 * ref:.2f} ms)")
     print(f"target 0.05 s: {'met' if elapsed < 0.05 else 'MISSED'}")
