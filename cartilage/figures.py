@@ -331,7 +331,7 @@ def main(argv=None) -> int:
         fig = make()
         fig.savefig(out / f"{name}.png", dpi=120)
         print(out / f"{name}.png")
-    data, _ = verification.load(Path(__file__).resolve().parent.parent / "book" / "data")
+    data, _ = verification.load()
     for quantity in ("delta", "peak", "aspect"):
         asymptotic_errors(data, quantity).savefig(out / f"asymptotic_errors_{quantity}.png", dpi=120)
         print(out / f"asymptotic_errors_{quantity}.png")

@@ -32,7 +32,7 @@ from .loads import RampLoad, StepLoad
 from .model import ContactModel
 
 __all__ = ["CASES", "LOADS", "EPS", "QUANTITIES", "SETTINGS", "run", "run_case", "save", "load", "errors", "slope",
-           "COMMAND"]
+           "COMMAND", "DATA_DIR"]
 
 CASES = {"e1=0.6, e2=0.8": (0.6, 0.8), "e1=1, e2=1": (1.0, 1.0), "e1=0.3, e2=1": (0.3, 1.0)}
 LOADS = {"step": StepLoad(1.0), "ramp": RampLoad(0.5, t_hold=2.0)}
@@ -41,6 +41,8 @@ QUANTITIES = ("delta", "area", "peak", "aspect")
 #: mu, chi, the time grid of the reference, its resolution, and the first order's finer time grid
 SETTINGS = {"mu": 2.0, "chi": 1.0, "t_max": 4.0, "steps": 40, "nodes": 48, "first_order_refine": 10}
 COMMAND = "python -m cartilage.verification book/data"
+#: where the book keeps the stored runs (the repository's book/data; the package is installed in place)
+DATA_DIR = Path(__file__).resolve().parent.parent / "book" / "data"
 
 
 def _times(settings):
@@ -111,7 +113,7 @@ def save(data, folder, settings=SETTINGS):
     (folder / "verification.json").write_text(json.dumps(inputs, indent=2) + "\n")
 
 
-def load(folder):
+def load(folder=DATA_DIR):
     """Read what :func:`save` wrote: (data, inputs)."""
     folder = Path(folder)
     inputs = json.loads((folder / "verification.json").read_text())
@@ -145,7 +147,7 @@ def slope(eps, err):
 
 def main(argv=None) -> int:
     argv = sys.argv[1:] if argv is None else argv
-    folder = Path(argv[0] if argv else "book/data")
+    folder = Path(argv[0]) if argv else DATA_DIR
     data = run(progress=lambda key: print("done", key, flush=True))
     save(data, folder)
     print("wrote", folder / "verification.npz", "and", folder / "verification.json")

@@ -1,18 +1,14 @@
 """The stored verification runs (book/data) are what the code computes, and what the chapter asserts."""
 
-from pathlib import Path
-
 import numpy as np
 import pytest
 
 from cartilage import verification
 
-DATA = Path(__file__).resolve().parent.parent / "book" / "data"
-
 
 @pytest.fixture(scope="module")
 def stored():
-    return verification.load(DATA)
+    return verification.load(verification.DATA_DIR)
 
 
 def test_inputs_are_recorded(stored):
