@@ -267,6 +267,9 @@ def asymptotic_errors(data, quantity: str = "delta", early: int = 1, late: int =
     for ax, case in zip(axes, verification.CASES, strict=True):
         for load, k, color in series:
             eps, e0, e1 = verification.errors(data, case, load, quantity, k)
+            if e0.max() < 1e-12:  # the quantity does not change with eps (symmetry): nothing to measure
+                ax.text(0.5, 0.5, "no eps-effect\n(symmetry)", transform=ax.transAxes, ha="center", fontsize="small")
+                continue
             label = f"{load}, $t={t[k]:g}$"
             if np.all(e0 > 0):
                 ax.loglog(eps, e0, "--", color=color, marker="o", ms=3)
