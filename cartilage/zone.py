@@ -87,8 +87,9 @@ def integral_p(beta, epsA, when=None):
     """``iint (Q0 + eps Q1)^2 dxi`` over the scaled zone; ``iint p dx`` is ``eta_hat b^6`` times it."""
     g = gamma(beta, epsA)
     U = _root(g, when)
-    # int_0^U (1 - u + g u^2)^2 du; dxi = du dpsi / (2 beta)
-    radial = U * (1 - U * (1 - U * ((1 + 2 * g) / 3 - U * g * (0.5 - 0.2 * g * U))))
+    # int_0^U (1 - u + g u^2)^2 du = U - U^2 + (1 + 2g) U^3/3 - g U^4/2 + g^2 U^5/5, which on the boundary,
+    # where g U^2 = U - 1, is U (16 - 7 U + U^2) / 30 (tests/test_zone.py checks it); dxi = du dpsi / (2 beta)
+    radial = U * (16.0 - U * (7.0 - U)) / 30.0
     return _WEIGHT * radial.sum(axis=-1) / (2.0 * np.asarray(beta, dtype=float))
 
 
