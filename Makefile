@@ -43,7 +43,7 @@ test-book: $(STAMP)
 
 ## notebooks: re-execute every chapter and store its outputs in place
 notebooks: $(STAMP)
-	$(BIN)/jupyter-execute --inplace --timeout=600 $(NOTEBOOKS)
+	$(BIN)/python tools/execute_notebooks.py $(NOTEBOOKS)
 
 ## figures: regenerate every figure of the book as PNG into figures/
 figures: $(STAMP)
