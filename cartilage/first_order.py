@@ -203,6 +203,16 @@ class FirstOrderSolution:
         inside = (B > 0) & (r2 < 2.0 / (1.0 + np.sqrt(1.0 - 4.0 * g)))
         return np.where(inside, q, -1.0)
 
+    def _indices(self, t):
+        """Indices of the grid times t (to rounding); ValueError for a time off the grid."""
+        t = np.atleast_1d(np.asarray(t, dtype=float))
+        right = np.minimum(np.searchsorted(self.t, t), self.t.size - 1)
+        left = np.maximum(right - 1, 0)
+        nearest = np.where(np.abs(self.t[left] - t) < np.abs(self.t[right] - t), left, right)
+        if not np.allclose(self.t[nearest], t, rtol=0, atol=1e-12 * max(1.0, self.t[-1])):
+            raise ValueError("t must be times of the solution's grid (K^{-1} is applied on it)")
+        return nearest
+
     def pressure(self, x1, x2, t=None):
         """``P^(1) = K^{-1}(eta (Q0 + eps Q1)^2)`` (``omega_1``) with each point's critical time.
 
@@ -211,15 +221,7 @@ class FirstOrderSolution:
         Shape ``(len(t),) + broadcast(x1, x2).shape``.
         """
         shape = np.broadcast(np.asarray(x1), np.asarray(x2)).shape
-        if t is None:
-            keep = np.arange(self.t.size)
-        else:
-            t = np.atleast_1d(np.asarray(t, dtype=float))
-            right = np.minimum(np.searchsorted(self.t, t), self.t.size - 1)
-            left = np.maximum(right - 1, 0)
-            keep = np.where(np.abs(self.t[left] - t) < np.abs(self.t[right] - t), left, right)  # nearest grid time
-            if not np.allclose(self.t[keep], t, rtol=0, atol=1e-12 * max(1.0, self.t[-1])):
-                raise ValueError("pressure: t must be times of the solution's grid (K^{-1} is applied on it)")
+        keep = np.arange(self.t.size) if t is None else self._indices(t)
         q = self.polynomial(x1, x2)
         p = np.where(q > 0, (self.eta_hat * self.B**2)[:, None] * q * q, 0.0)
         return volterra.K_inv(p, self.t, self.model.chi)[keep].reshape((keep.size,) + shape)
@@ -229,12 +231,11 @@ class FirstOrderSolution:
 
         Gauss-Legendre in the elliptic radius, midpoint rule in psi (``cartilage.zone``).
         """
-        times = self.t if t is None else np.atleast_1d(t)
+        indices = np.arange(self.t.size) if t is None else self._indices(t)
         u, w = np.polynomial.legendre.leggauss(n_r)
         psi = (np.arange(n_psi) + 0.5) * 2 * np.pi / n_psi
         out = []
-        for tk in times:
-            k = int(np.searchsorted(self.t, tk))
+        for k in indices:
             beta = self.beta[k]
             R = np.sqrt(zone.radius2(beta, self.model.eps * self.A[:, k], psi))[:, None]
             r = 0.5 * R * (u[None, :] + 1)
