@@ -250,6 +250,24 @@ def _zero_order_start(model, load, t):
     return np.stack([zero_order.eta0(np.ones_like(t), model), z.beta, z.b**2])
 
 
+def _predict(y, KF, n, lagrange, smooth, y0):
+    """Predictor for step n from the solved steps, in the variables (eta_hat, beta, B^3 / K F).
+
+    B^3 / K F = 1 / (eta_hat I) stays nearly constant while B itself grows like (K F)^(1/3), singularly for a
+    ramp from zero: extrapolating it keeps the predictor good from the first steps on. The parabola through
+    the last three steps is used where the load is smooth, the last step's values across a load kink, and the
+    zero-order solution where there is no history with contact yet.
+    """
+    if n == 0 or KF[n] <= 0 or KF[n - 1] <= 0:
+        return y0[:, n].copy()
+    first = n - 3 if smooth[n] and KF[n - 3] > 0 else n - 1
+    z = y[:, first:n].copy()
+    z[2] = z[2] ** 3 / KF[first:n]
+    z = z @ lagrange[n - 3][::-1] if first == n - 3 else z[:, 0]
+    z[2] = np.cbrt(z[2] * KF[n])
+    return z
+
+
 def _march(model, KF, t, y0, tol, max_iter, kinks):
     """Causal time marching: one Newton solve per step for (eta_hat, beta, B), memory applied step by step.
 
@@ -283,7 +301,7 @@ def _march(model, KF, t, y0, tol, max_iter, kinks):
         else:
             slope = 1.0 - chi * w1[n - 1]
             offset = -chi * (decay[n - 1] * memory + w0[n - 1] * g_prev)
-        current = y[:, n - 3:n] @ lagrange[n - 3][::-1] if smooth[n] else y0[:, n].copy()
+        current = _predict(y, KF, n, lagrange, smooth, y0)
         sc = scale[:, n]
         history = []
         for it in range(1, max_iter + 1):
