@@ -284,7 +284,12 @@ def _march(model, KF, t, y0, tol, max_iter, kinks):
     decay, w0, w1 = volterra.K_inv_weights(t, chi) if chi > 0 else (None, None, None)
     scale = np.maximum(np.abs(y0), 1e-300)
     # predictor: Lagrange weights of the parabola through steps n-1, n-2, n-3, unless a load kink lies between
-    h0, h1, h2 = (t[3:] - t[2:-1], t[3:] - t[1:-2], t[3:] - t[:-3]) if n_t > 3 else (np.ones(0),) * 3
+    # the predictor extrapolates in s = (K F)^(1/3), proportional to b^2 at zero order: the solution is smooth in
+    # the size of the zone even where it is not in t (a ramp from zero grows like t^(1/3))
+    s = np.cbrt(KF)
+    if np.any(np.diff(s) <= 0):  # K F has a plateau (chi = 0 and a held load): extrapolate in t there
+        s = t
+    h0, h1, h2 = (s[3:] - s[2:-1], s[3:] - s[1:-2], s[3:] - s[:-3]) if n_t > 3 else (np.ones(0),) * 3
     lagrange = np.stack([h1 * h2 / ((h1 - h0) * (h2 - h0)), -h0 * h2 / ((h1 - h0) * (h2 - h1)),
                          h0 * h1 / ((h2 - h0) * (h2 - h1))], axis=1)
     smooth = np.concatenate((np.zeros(3, bool), [not np.any((kinks > t[n - 3]) & (kinks < t[n])) for n in
@@ -389,7 +394,7 @@ def _validate(sol: FirstOrderSolution) -> None:
                       f"{sol.t[worst]:g} (> {PERTURBATION_WARN}); the expansion in eps is doubtful there",
                       stacklevel=3)
     R2 = sol.B[:, None] * zone.radius2(sol.beta, sol.model.eps * sol.A)
-    shrink = np.diff(R2, axis=0) < -1e-12 * R2[1:]
+    shrink = np.diff(R2, axis=0) < -1e-8 * R2[1:]  # well above the solver tolerance
     if np.any(shrink):
         k = int(np.argmax(np.any(shrink, axis=1))) + 1
         raise ValidityError(f"the first-order contact zone shrinks at t = {sol.t[k]:g}; the model assumes a "

@@ -157,3 +157,14 @@ def test_bad_input():
     sol = first_order.solve(model(0.05), StepLoad(1.0), T[:20])
     with pytest.raises(ValueError, match=r"t must be times of the solution's grid"):
         sol.pressure(0.0, 0.0, t=[0.0123])
+
+
+def test_elastic_limit_chi_zero_holds_the_solution_under_a_held_load():
+    """chi = 0: no memory, K F = F, so under a held load the first-order solution does not change."""
+    m = ContactModel(e1=0.6, e2=0.8, mu=2.0, chi=0.0, eps=0.05)
+    sol = first_order.solve(m, StepLoad(1.0), np.linspace(0, 2, 21))
+    for name in ["b", "beta", "eta", "delta", "a40", "a22", "a04"]:
+        values = getattr(sol, name)
+        np.testing.assert_allclose(values, values[0], rtol=1e-9, atol=1e-12)  # the solver's tolerance is 1e-10
+    held = first_order.solve(m, TabulatedLoad([0, 1, 2], [0.0, 1.0, 1.0]), np.linspace(0, 2, 21))
+    np.testing.assert_allclose(held.delta[10:], sol.delta[0], rtol=1e-9)
