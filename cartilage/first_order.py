@@ -255,8 +255,9 @@ def _predict(y, KF, n, lagrange, smooth, y0):
 
     B^3 / K F = 1 / (eta_hat I) stays nearly constant while B itself grows like (K F)^(1/3), singularly for a
     ramp from zero: extrapolating it keeps the predictor good from the first steps on. The parabola through
-    the last three steps is used where the load is smooth, the last step's values across a load kink, and the
-    zero-order solution where there is no history with contact yet.
+    the last three steps, in the variable (K F)^(1/3) (the weights ``lagrange``), is used where the load is
+    smooth, the last step's values across a load kink, and the zero-order solution where there is no history
+    with contact yet.
     """
     if n == 0 or KF[n] <= 0 or KF[n - 1] <= 0:
         return y0[:, n].copy()
@@ -274,7 +275,7 @@ def _march(model, KF, t, y0, tol, max_iter, kinks):
     Newton uses a chord Jacobian (finite differences, refreshed whenever convergence slows) and
     stops when the estimated error ``rho / (1 - rho) |dy|`` is below ``tol`` (rho: the observed
     contraction of the iteration, carried from step to step), so a step usually costs one or two
-    evaluations of the system; the predictor is the parabola through the last three steps.
+    evaluations of the system (:func:`_predict` supplies the starting point).
     """
     n_t = t.size
     y = np.empty((3, n_t))
