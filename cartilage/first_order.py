@@ -194,13 +194,9 @@ class FirstOrderSolution:
         B, beta = self.B[:, None], self.beta
         safe_B = np.where(B > 0, B, 1.0)
         r2, psi = zone.elliptic_polar(x1[None, :], x2[None, :], safe_B, beta[:, None])
-        epsA = self.model.eps * self.A
-        # gamma at each point's own angle: the three coefficients per time, the basis per point
-        c2, s2 = np.cos(psi) ** 2, np.sin(psi) ** 2
-        b2 = (beta * beta)[:, None]
-        g = epsA[0][:, None] * c2 * c2 + epsA[1][:, None] / b2 * c2 * s2 + epsA[2][:, None] / (b2 * b2) * s2 * s2
+        g = zone.gamma(self.beta, self.model.eps * self.A, psi)  # per time, at each point's own angle
         q = 1.0 - r2 + g * r2 * r2
-        inside = (B > 0) & (r2 < 2.0 / (1.0 + np.sqrt(1.0 - 4.0 * g)))
+        inside = (B > 0) & (r2 < zone.radius2(self.beta, self.model.eps * self.A, psi))
         return np.where(inside, q, -1.0)
 
     def _indices(self, t):

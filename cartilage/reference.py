@@ -40,7 +40,8 @@ from . import inputs, zero_order
 from .loads import PiecewiseLinearLoad
 from .model import ContactModel
 
-__all__ = ["Grid", "ReferenceSolution", "DomainError", "ConvergenceError", "CoarseGridWarning", "solve"]
+__all__ = ["Grid", "ReferenceSolution", "pressure_aspect", "DomainError", "ConvergenceError", "CoarseGridWarning",
+           "solve"]
 
 #: a contact zone spanning fewer grid nodes than this along an axis triggers a CoarseGridWarning
 MIN_NODES_ACROSS = 8
@@ -98,6 +99,20 @@ class Grid:
         return 4.0 * np.outer(w1, w2).ravel()
 
 
+def pressure_aspect(P, grid: Grid):
+    """``sqrt(iint x2^2 P / iint x1^2 P)`` for pressures P of shape (times, nodes) on the quarter grid.
+
+    A smooth integral, so second-order accurate; for the zero-order solution, where P depends on x
+    through x1^2 + beta0^2 x2^2 only, it equals 1 / beta0 exactly. 0 where there is no pressure.
+    """
+    X1, X2 = grid.mesh()
+    w = grid.weights()
+    m1 = P @ (w * X1.ravel() ** 2)
+    m2 = P @ (w * X2.ravel() ** 2)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return np.sqrt(np.where(m1 > 0, m2 / m1, 0.0))
+
+
 def _operators(grid: Grid, e2: float):
     """Sparse ``Delta`` and ``grad Psi_2 . grad`` on the quarter grid (symmetry on the axes, P = 0 beyond)."""
 
@@ -145,15 +160,8 @@ class ReferenceSolution:
 
     @property
     def aspect(self):
-        """Shape of the pressure distribution: ``sqrt(iint x2^2 P / iint x1^2 P)``, at every t.
-
-        A smooth integral, so second-order accurate; for the zero-order solution, where P depends on x
-        through x1^2 + beta0^2 x2^2 only, it equals 1 / beta0 exactly.
-        """
-        X1, X2 = self.grid.mesh()
-        with np.errstate(invalid="ignore", divide="ignore"):
-            ratio = self.integrate(self.P * X2**2) / self.integrate(self.P * X1**2)
-        return np.sqrt(np.where(np.isfinite(ratio), ratio, 0.0))
+        """Shape of the pressure distribution at every t (:func:`pressure_aspect`); 1 / beta0 at zero order."""
+        return pressure_aspect(self.P.reshape(self.t.size, -1), self.grid)
 
     @staticmethod
     def _edge(values, h):

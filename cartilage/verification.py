@@ -49,37 +49,24 @@ def _times(settings):
     return np.linspace(0.0, settings["t_max"], settings["steps"] + 1)
 
 
-def _pressure_measures(P, grid, weights):
-    """Peak and shape (sqrt of the ratio of second moments) of pressures P (times, nodes) on a quarter grid."""
-    X1, X2 = grid.mesh()
-    m1 = P @ (weights * X1.ravel() ** 2)
-    m2 = P @ (weights * X2.ravel() ** 2)
-    with np.errstate(invalid="ignore", divide="ignore"):
-        aspect = np.sqrt(np.where(m1 > 0, m2 / m1, 0.0))
-    return aspect
-
-
 def run_case(e1, e2, load, eps, settings=SETTINGS):
     """Reference and first-order quantities over time for one (e1, e2, load, eps): dict of arrays."""
     t = _times(settings)
     model = ContactModel(e1, e2, settings["mu"], settings["chi"], eps)
     ref = reference.solve(model, load, t, nodes=settings["nodes"])
     out = {"ref_" + q: v for q, v in zip(QUANTITIES, (ref.delta, ref.area, ref.peak, ref.aspect), strict=True)}
-    fine = np.linspace(0.0, settings["t_max"], settings["steps"] * settings["first_order_refine"] + 1)
-    every = settings["first_order_refine"]
+    x1, x2 = (v.ravel() for v in ref.grid.mesh())  # the asymptotic pressures on the reference's nodes
     if eps == 0.0:
         z = zero_order.solve(model, load, t)
-        X1, X2 = ref.grid.mesh()
-        P = z.pressure(X1.ravel(), X2.ravel())
-        values = (z.delta, z.area, z.pressure(0.0, 0.0), _pressure_measures(P, ref.grid, ref.grid.weights()))
+        values = (z.delta, z.area, z.pressure(0.0, 0.0), reference.pressure_aspect(z.pressure(x1, x2), ref.grid))
     else:
+        fine = np.linspace(0.0, settings["t_max"], settings["steps"] * settings["first_order_refine"] + 1)
+        every = settings["first_order_refine"]
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", UserWarning)  # the perturbation warning: recorded below instead
             f = first_order.solve(model, load, fine)
-        X1, X2 = ref.grid.mesh()
-        P = f.pressure(X1.ravel(), X2.ravel(), t=t)
         values = (f.delta[::every], f.area[::every], f.pressure(0.0, 0.0, t=t),
-                  _pressure_measures(P, ref.grid, ref.grid.weights()))
+                  reference.pressure_aspect(f.pressure(x1, x2, t=t), ref.grid))
         out["perturbation"] = f.perturbation[::every]
     out.update({"asym_" + q: v for q, v in zip(QUANTITIES, values, strict=True)})
     return out
