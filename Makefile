@@ -10,7 +10,7 @@ export JUPYTER_PREFER_ENV_PATH := 1
 export MPLBACKEND := Agg
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
 
-.PHONY: book lab test test-browser test-lib test-notebooks test-book test-random lint notebooks figures verification-data explorer-data preset-data peer-data bench clean
+.PHONY: book lab test test-browser test-lib test-notebooks test-book test-random lint notebooks figures verification-data explorer-data paper-data preset-data peer-data bench clean
 
 $(STAMP): requirements.txt pyproject.toml
 	@$(PYTHON) -c 'import sys; assert sys.version_info[:2] == (3, 11), "Python 3.11 is required, found " + sys.version' \
@@ -62,6 +62,10 @@ figures: $(STAMP)
 ## verification-data: recompute the stored asymptotics-vs-numerics runs of the verification chapter (~1 min)
 verification-data: $(STAMP)
 	$(BIN)/python -m cartilage.verification book/data
+
+## paper-data: recompute the printed equation numbers from ../shared/paper/paper.tex (book/data/paper-equations.json)
+paper-data: $(STAMP)
+	$(BIN)/python -m cartilage.paper book/data
 
 ## explorer-data: recompute the stored views of the first-order explorer (~1 min)
 explorer-data: $(STAMP)

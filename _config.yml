@@ -39,6 +39,8 @@ sphinx:
   # book/_ext/offline.py: no script from another host (thebe removed, BokehJS served by the book)
   local_extensions:
     offline: book/_ext
+    # book/_ext/paper_numbers.py: the printed equation number after every cited label, EqFP_new (2.14)
+    paper_numbers: book/_ext
   extra_extensions:
     - sphinx_proof
     # MathJax 3 served from the book itself, so equations render offline too

@@ -11,10 +11,12 @@ PNG files with
 
 from __future__ import annotations
 
+import functools
 import math
 import sys
 from pathlib import Path
 
+import matplotlib
 import numpy as np
 from matplotlib.figure import Figure
 
@@ -56,6 +58,27 @@ DEFAULT_RAMP = RampLoad(0.5, t_hold=2.0)
 DEFAULT_FIRST_ORDER = ContactModel(e1=0.6, e2=0.8, mu=2.0, chi=1.0, eps=0.05)
 
 
+#: the book's figure style: fonts readable at 100 % zoom where a 9-inch figure fills the 750-pixel text column
+STYLE = {"font.size": 12, "axes.titlesize": 12, "axes.labelsize": 12, "legend.fontsize": 11,
+         "legend.title_fontsize": 11, "xtick.labelsize": 11, "ytick.labelsize": 11, "lines.linewidth": 1.8}
+#: curves are told apart by line style and marker as well as colour (print, colour blindness)
+LINESTYLES = ("-", "--", "-.", ":")
+MARKERS = ("o", "s", "^", "D", "v")
+
+
+def _styled(function):
+    """Draw a figure function's figure in :data:`STYLE` (tick labels are fixed too: they are made at draw time)."""
+    @functools.wraps(function)
+    def wrapper(*args, **kwargs):
+        with matplotlib.rc_context(STYLE):
+            fig = function(*args, **kwargs)
+        for ax in fig.axes:
+            ax.tick_params(labelsize=STYLE["xtick.labelsize"])
+        return fig
+    return wrapper
+
+
+@_styled
 def beta0_curve(n: int = 200):
     """beta0 against e1 (``beta_0_sol``), with the small-e1 asymptote sqrt(3) e1 and the line beta0 = e1."""
     e1 = np.linspace(1e-3, 1.0, n)
@@ -74,19 +97,21 @@ def _ellipse(b, beta, n=200):
     return b * np.cos(angle), b / beta * np.sin(angle)
 
 
+@_styled
 def growing_ellipse(model: ContactModel = DEFAULT_MODEL, load: PiecewiseLinearLoad = DEFAULT_STEP,
                     times=(0.0, 1.0, 3.0, 10.0)):
     """The zero-order contact ellipse ``contact_0`` at several times."""
     sol = zero_order.solve(model, load, times)
     fig = Figure(figsize=(5.5, 4.5), layout="constrained")
     ax = fig.subplots()
-    for t, b in zip(sol.t, sol.b, strict=True):
-        ax.plot(*_ellipse(b, sol.beta[0]), label=f"$t={t:g}$, $b_0={b:.3f}$")
+    for k, (t, b) in enumerate(zip(sol.t, sol.b, strict=True)):
+        ax.plot(*_ellipse(b, sol.beta[0]), LINESTYLES[k % 4], label=f"$t={t:g}$, $b_0={b:.3f}$")
     ax.set(xlabel="$x_1$", ylabel="$x_2$", aspect="equal")
-    ax.legend(loc="upper right", fontsize="small")
+    ax.legend(loc="center left", bbox_to_anchor=(1.02, 0.5))
     return fig
 
 
+@_styled
 def pressure_profiles(model: ContactModel = DEFAULT_MODEL, load: PiecewiseLinearLoad = DEFAULT_STEP,
                       times=(0.0, 1.0, 3.0, 10.0), n: int = 301):
     """P^(0) along the x1 and x2 axes at several times (``P_0_fin1``, ``P_0_fin2``)."""
@@ -99,30 +124,32 @@ def pressure_profiles(model: ContactModel = DEFAULT_MODEL, load: PiecewiseLinear
     fig = Figure(figsize=(9.0, 3.8), layout="constrained")
     axes = fig.subplots(1, 2, sharey=True)
     for k, t in enumerate(sol.t):
-        axes[0].plot(x1, P1[k], label=f"$t={t:g}$")
-        axes[1].plot(x2, P2[k])
+        axes[0].plot(x1, P1[k], LINESTYLES[k % 4], label=f"$t={t:g}$")
+        axes[1].plot(x2, P2[k], LINESTYLES[k % 4])
     axes[0].set(xlabel="$x_1$ ($x_2=0$)", ylabel=r"$P^{(0)}$")
     axes[1].set(xlabel="$x_2$ ($x_1=0$)")
-    axes[0].legend(fontsize="small")
+    axes[0].legend()
     return fig
 
 
+@_styled
 def approach_and_semi_axis(model: ContactModel = DEFAULT_MODEL, loads=None, t_max: float = 10.0, n: int = 400):
     """delta0(t) (``delta_0``) and b0(t) (``b_0(t)``) for several load histories."""
     loads = {"step": DEFAULT_STEP, "ramp and hold": DEFAULT_RAMP} if loads is None else loads
     t = np.linspace(0.0, t_max, n)
     fig = Figure(figsize=(9.0, 3.6), layout="constrained")
     axes = fig.subplots(1, 2)
-    for name, load in loads.items():
+    for k, (name, load) in enumerate(loads.items()):
         sol = zero_order.solve(model, load, t)
-        axes[0].plot(t, sol.delta, label=name)
-        axes[1].plot(t, sol.b, label=name)
+        axes[0].plot(t, sol.delta, LINESTYLES[k % 4], label=name)
+        axes[1].plot(t, sol.b, LINESTYLES[k % 4], label=name)
     axes[0].set(xlabel="$t$", ylabel=r"$\delta^{(0)}(t)$")
     axes[1].set(xlabel="$t$", ylabel=r"$b_0(t)$")
     axes[0].legend()
     return fig
 
 
+@_styled
 def zero_order_explorer(e1: float = DEFAULT_MODEL.e1, chi: float = DEFAULT_MODEL.chi, load: str = "step",
                         t: float = 3.0, mu: float = DEFAULT_MODEL.mu, F: float = 1.0, n: int = 121):
     """The explorer's view: the pressure map at time t with the ellipse, and both axial profiles.
@@ -152,6 +179,7 @@ def zero_order_explorer(e1: float = DEFAULT_MODEL.e1, chi: float = DEFAULT_MODEL
     return fig
 
 
+@_styled
 def first_order_coefficients(model: ContactModel = DEFAULT_FIRST_ORDER,
                              load: PiecewiseLinearLoad = DEFAULT_STEP, t_max: float = 10.0, n: int = 501):
     """The shape of the first-order zone over time: eps a_ij b^4 (``Q1`` at the scale of the zone) and
@@ -159,13 +187,17 @@ def first_order_coefficients(model: ContactModel = DEFAULT_FIRST_ORDER,
     sol = first_order.solve(model, load, np.linspace(0.0, t_max, n))
     fig = Figure(figsize=(9.0, 3.6), layout="constrained")
     axes = fig.subplots(1, 2)
-    for row, name in zip(model.eps * sol.A, ["a_{40}", "a_{22}", "a_{04}"], strict=True):
-        axes[0].plot(sol.t, row, label=rf"$\varepsilon\,{name}\,b_1^4$")
+    # a40 and a22 nearly coincide for this case: line style and marker tell them apart
+    for k, (row, name) in enumerate(zip(model.eps * sol.A, ["a_{40}", "a_{22}", "a_{04}"], strict=True)):
+        axes[0].plot(sol.t, row, LINESTYLES[k], marker=MARKERS[k], markevery=(8 * k, 25), ms=6, mfc="none",
+                     label=rf"$\varepsilon\,{name}\,b_1^4$")
     axes[0].set(xlabel="$t$", ylabel="coefficient of $Q_1$ in $x/b_1$")
-    axes[0].legend(fontsize="small")
+    axes[0].legend()
     axes[1].plot(sol.t, sol.perturbation)
     axes[1].axhline(first_order.PERTURBATION_WARN, color="grey", ls=":", lw=1)
-    axes[1].set(xlabel="$t$", ylabel=r"$\max_\Gamma |\varepsilon Q_1| / Q_0$-scale",
+    axes[1].text(sol.t[-1], first_order.PERTURBATION_WARN, "where the book calls it doubtful", ha="right",
+                 va="bottom", color="grey")
+    axes[1].set(xlabel="$t$", ylabel=r"perturbation $\max_\Gamma |\varepsilon Q_1| / Q_0$",
                 ylim=(0, max(1.2 * sol.perturbation.max(), 1.1 * first_order.PERTURBATION_WARN)))
     return fig
 
@@ -179,31 +211,43 @@ def _radial_deviation(sol, z, k, phi):
     return r1 / r0 - 1.0
 
 
+@_styled
 def first_order_contours(model: ContactModel = DEFAULT_FIRST_ORDER,
-                         load: PiecewiseLinearLoad = DEFAULT_STEP, times=(0.0, 1.0, 10.0)):
-    """The first-order contour ``Q0 + eps Q1 = 0`` against the zero-order ellipse, and their radial difference."""
+                         load: PiecewiseLinearLoad = DEFAULT_STEP, times=(0.0, 1.0, 10.0), magnify: float = 30.0):
+    """The first-order contour ``Q0 + eps Q1 = 0`` against the zero-order ellipse, and their radial difference.
+
+    The two differ by a fraction of a per cent, invisible at true scale; the left panel draws the first-order contour
+    with its radial departure from the ellipse multiplied by ``magnify`` (said in the title), the right panel the
+    departure itself, in per cent, at true scale."""
     t = np.union1d(np.linspace(0.0, max(times), 401), times)
     sol = first_order.solve(model, load, t)
     z = zero_order.solve(ContactModel(model.e1, model.e2, model.mu, model.chi), load, t)
-    fig = Figure(figsize=(9.5, 4.0), layout="constrained")
+    fig = Figure(figsize=(10.5, 4.2), layout="constrained")
     axes = fig.subplots(1, 2)
     phi = np.linspace(0.0, np.pi / 2, 181)
-    x1, x2 = sol.boundary(241)
-    for time in times:
+    around = np.linspace(0.0, 2 * np.pi, 361)
+    for i, time in enumerate(times):
         k = int(np.searchsorted(t, time))
-        (line,) = axes[0].plot(x1[k], x2[k], label=f"$t={time:g}$")
-        axes[0].plot(*_ellipse(z.b[k], z.beta[k]), ls="--", lw=0.8, color=line.get_color())
-        axes[1].plot(np.degrees(phi), 100 * _radial_deviation(sol, z, k, phi), color=line.get_color(),
-                     label=f"$t={time:g}$")
+        # the radial departure along physical rays, by symmetry from the first quadrant
+        quarter = np.abs(np.arctan2(np.abs(np.sin(around)), np.abs(np.cos(around))))
+        departure = _radial_deviation(sol, z, k, quarter)
+        r0 = z.b[k] / np.sqrt(np.cos(around) ** 2 + z.beta[k] ** 2 * np.sin(around) ** 2)
+        r = r0 * (1 + magnify * departure)
+        (line,) = axes[0].plot(r * np.cos(around), r * np.sin(around), LINESTYLES[i % 4], label=f"$t={time:g}$")
+        axes[0].plot(r0 * np.cos(around), r0 * np.sin(around), ls=":", lw=1, color=line.get_color())
+        axes[1].plot(np.degrees(phi), 100 * _radial_deviation(sol, z, k, phi), LINESTYLES[i % 4],
+                     color=line.get_color(), label=f"$t={time:g}$")
     axes[0].set(xlabel="$x_1$", ylabel="$x_2$", aspect="equal",
-                title=rf"$\varepsilon={model.eps:g}$: first order (solid), zero order (dashed)")
-    axes[0].legend(fontsize="small", loc="upper right")
+                title=f"first order, departure ×{magnify:g} (dotted: zero order)")
+    axes[0].legend(loc="center left", bbox_to_anchor=(1.0, 0.5))
     axes[1].axhline(0, color="grey", lw=0.5)
-    axes[1].set(xlabel=r"direction $\varphi$ from the $x_1$ axis (degrees)",
-                ylabel=r"$r_1(\varphi)/r_0(\varphi) - 1$ (%)", xlim=(0, 90))
+    axes[1].set(xlabel=r"direction $\varphi$ from the $x_1$ axis (°)",
+                ylabel=r"$r_1(\varphi)/r_0(\varphi) - 1$ (%)", xlim=(0, 90),
+                title=rf"true scale, $\varepsilon={model.eps:g}$")
     return fig
 
 
+@_styled
 def eps_sensitivity(e1s=(0.3, 0.6, 1.0), e2s=(0.5, 1.0, 1.5), e1: float = 0.6, e2: float = 0.8, mu: float = 2.0,
                     chi: float = 1.0, load: PiecewiseLinearLoad = DEFAULT_STEP, eps=(-0.1, -0.05, 0.0, 0.05, 0.1),
                     times=(0.0, 10.0)):
@@ -213,9 +257,12 @@ def eps_sensitivity(e1s=(0.3, 0.6, 1.0), e2s=(0.5, 1.0, 1.5), e1: float = 0.6, e
     there, where the larger e2 keeps the first-order zone a small perturbation). Solid: t = times[0]; dashed:
     t = times[1].
     """
+    from matplotlib.lines import Line2D
+
     t = np.linspace(0.0, max(times), 201)
-    fig = Figure(figsize=(10.0, 6.4), layout="constrained")
-    axes = fig.subplots(2, 3, sharex="row")
+    fig = Figure(figsize=(11.0, 7.0), layout="constrained")
+    subfigs = fig.subfigures(2, 1)
+    axes = np.array([sub.subplots(1, 3, sharex=True) for sub in subfigs])
     rows = [[(e, e2) for e in e1s], [(e1, e) for e in e2s]]
     eps_rows = [np.array(eps), np.array([e for e in eps if abs(e) <= 0.05])]
     labels = [lambda a, b: f"$e_1={a:g}$", lambda a, b: f"$e_2={b:g}$"]
@@ -227,15 +274,19 @@ def eps_sensitivity(e1s=(0.3, 0.6, 1.0), e2s=(0.5, 1.0, 1.5), e1: float = 0.6, e
                 k = int(np.searchsorted(t, time))
                 for ax, name in zip(axes[row], ["delta", "b", "beta"], strict=True):
                     change = [100 * (getattr(s, name)[k] / getattr(z, name)[k] - 1) for s in sols]
-                    ax.plot(eps_values, change, style, marker=".", color=f"C{i}",
-                            label=f"{label(a, b)}, $t={time:g}$" if name == "delta" else None)
+                    ax.plot(eps_values, change, style, marker=MARKERS[i], ms=5, color=f"C{i}")
         for ax, name in zip(axes[row], [r"\delta", "b", r"\beta"], strict=True):
             ax.set(xlabel=r"$\varepsilon$", ylabel=rf"${name}^{{(1)}}/{name}^{{(0)}} - 1$ (%)")
-            ax.set_xticks(eps_values)
-        axes[row, 0].legend(fontsize="x-small")
+            ax.set_xticks(eps_values, labels=[f"{e:g}" for e in eps_values])
+        handles = [Line2D([], [], color=f"C{i}", marker=MARKERS[i], label=label(a, b))
+                   for i, (a, b) in enumerate(pairs)]
+        handles += [Line2D([], [], color="grey", ls=style, label=f"$t={time:g}$")
+                    for time, style in zip(times, ["-", "--"], strict=True)]
+        subfigs[row].legend(handles=handles, loc="outside right center")
     return fig
 
 
+@_styled
 def first_order_explorer(eps: float = 0.05, e1: float = DEFAULT_MODEL.e1, e2: float = DEFAULT_MODEL.e2,
                          t: float = 3.0, mu: float = DEFAULT_MODEL.mu, chi: float = DEFAULT_MODEL.chi,
                          F: float = 1.0, n: int = 301):
@@ -252,7 +303,7 @@ def first_order_explorer(eps: float = 0.05, e1: float = DEFAULT_MODEL.e1, e2: fl
     axes[0].plot(*_ellipse(z.b[0], z.beta[0]), "--", label="zero order")
     axes[0].set(xlabel="$x_1$", ylabel="$x_2$", aspect="equal",
                 title=rf"$t={t:g}$, $\varepsilon={eps:g}$, $e_1={e1:g}$, $e_2={e2:g}$")
-    axes[0].legend(fontsize="small", loc="upper right")
+    axes[0].legend(loc="upper right")
     extent = 1.05 * max(z.b[0], z.b[0] / z.beta[0])
     x = np.linspace(-extent, extent, 241)
     axes[1].plot(x, sol.pressure(x, 0.0, t=[grid[k]])[0], color="C0", label="first order, along $x_1$")
@@ -261,39 +312,48 @@ def first_order_explorer(eps: float = 0.05, e1: float = DEFAULT_MODEL.e1, e2: fl
     axes[1].plot(x, z.pressure(0.0, x)[0], ":", color="C1")
     axes[1].set(xlabel="coordinate", ylabel="pressure",
                 title=rf"$\delta^{{(1)}}={sol.delta[k]:.4f}$, $\delta^{{(0)}}={z.delta[0]:.4f}$")
-    axes[1].legend(fontsize="x-small")
+    axes[1].legend(fontsize=9)
     return fig
 
 
+@_styled
 def asymptotic_errors(data, quantity: str = "delta", early: int = 1, late: int = -1):
     """Errors of the zero-order (dashed) and first-order (solid) approximations against eps, one panel per
     gap shape, from the stored verification runs (:mod:`cartilage.verification`)."""
+    from matplotlib.lines import Line2D
+
     t = data["t"]
-    fig = Figure(figsize=(10.0, 3.6), layout="constrained")
+    fig = Figure(figsize=(10.0, 4.4), layout="constrained")
     axes = fig.subplots(1, len(verification.CASES), sharey=True)
     series = [("step", early, "C0"), ("step", late, "C1"), ("ramp", late, "C2")]
+    names = {"e1=0.6, e2=0.8": "$e_1=0.6$, $e_2=0.8$", "e1=1, e2=1": "$e_1=1$, $e_2=1$",
+             "e1=0.3, e2=1": "$e_1=0.3$, $e_2=1$"}
     for ax, case in zip(axes, verification.CASES, strict=True):
         for load, k, color in series:
             eps, e0, e1 = verification.errors(data, case, load, quantity, k)
             if e0.max() < 1e-12:  # the quantity does not change with eps (symmetry): nothing to measure
-                ax.text(0.5, 0.5, "no eps-effect\n(symmetry)", transform=ax.transAxes, ha="center", fontsize="small")
+                ax.text(0.5, 0.5, "no eps-effect\n(symmetry)", transform=ax.transAxes, ha="center")
                 continue
-            label = f"{load}, $t={t[k]:g}$"
             if np.all(e0 > 0):
-                ax.loglog(eps, e0, "--", color=color, marker="o", ms=3)
+                ax.loglog(eps, e0, "--", color=color, marker="o", ms=5, mfc="none")
             if np.all(e1 > 0):
-                ax.loglog(eps, e1, "-", color=color, marker="s", ms=3, label=label)
+                ax.loglog(eps, e1, "-", color=color, marker="s", ms=5)
         ref = np.array([eps[0], eps[-1]])
         ax.loglog(ref, 3e-2 * ref, ":", color="grey", lw=1)
         ax.loglog(ref, 3e-1 * ref**2, ":", color="black", lw=1)
-        ax.set(title=case, xlabel=r"$\varepsilon$")
+        ax.set(title=names.get(case, case), xlabel=r"$\varepsilon$")
         ax.set_xticks(eps, labels=[f"{e:g}" for e in eps])
         ax.minorticks_off()
     axes[0].set(ylabel=f"relative error of {quantity}")
-    axes[0].legend(fontsize="x-small", title="first order (solid), zero order (dashed)", title_fontsize="x-small")
+    handles = [Line2D([], [], color=color, lw=6, label=f"{load}, $t={t[k]:g}$") for load, k, color in series]
+    handles += [Line2D([], [], color="black", ls="-", marker="s", label="first order"),
+                Line2D([], [], color="black", ls="--", marker="o", mfc="none", label="zero order"),
+                Line2D([], [], color="grey", ls=":", label=r"slopes 1 and 2")]
+    fig.legend(handles=handles, loc="outside lower center", ncols=6, handlelength=2.2, columnspacing=1.2)
     return fig
 
 
+@_styled
 def theta_effect(model: ContactModel = DEFAULT_FIRST_ORDER, load: PiecewiseLinearLoad = DEFAULT_STEP,
                  t_max: float = 4.0, steps: int = 40, nodes: int = 40):
     """The eps-increment of the pressure along the x1 axis at t_max: numerical reference against first order.
@@ -313,15 +373,16 @@ def theta_effect(model: ContactModel = DEFAULT_FIRST_ORDER, load: PiecewiseLinea
     asym = (f.pressure(x1, 0.0, t=[t_max])[0] - z.pressure(x1, 0.0)[-1]) / model.eps
     ax.plot(x1, asym, "-", label="first order")
     ax.axvline(float(z.b[0]), color="grey", ls=":", lw=1)
-    ax.text(float(z.b[0]), ax.get_ylim()[1], " edge of the zone at t = 0", va="top", fontsize="small")
+    ax.text(float(z.b[0]), ax.get_ylim()[1], " edge of the zone at t = 0", va="top")
     ax.set(xlabel="$x_1$ ($x_2 = 0$)", ylabel=r"$[P(\varepsilon) - P(0)] / \varepsilon$",
            title=rf"$t={t_max:g}$, $\varepsilon={model.eps:g}$, $e_1={model.e1:g}$, $e_2={model.e2:g}$")
-    ax.legend(fontsize="small")
+    ax.legend(loc="lower left")
     return fig
 
 
 # --------------------------------------------------------------------------- formulation (Section 2)
 
+@_styled
 def gap_readings(R: float = 1.0, strain: float = 0.15, n: int = 201):
     """Three readings of a tangential surface displacement on a curved bone (``pert_surfaces``, ``EqForPhi``).
 
@@ -342,10 +403,11 @@ def gap_readings(R: float = 1.0, strain: float = 0.15, n: int = 201):
         ax.annotate("", xy=(x0 * (1 + strain), -Phi(x0)), xytext=(x0, -Phi(x0)),
                     arrowprops=dict(arrowstyle="->", color="C0"))
     ax.set(xlabel="$x$", ylabel="$z$", title=rf"an outward displacement $u = {strain:g}\,x$ of the surface of bone 1")
-    ax.legend(loc="lower center", fontsize="small")
+    ax.legend(loc="lower center")
     return fig
 
 
+@_styled
 def preset_contacts(data=None):
     """The zero-order contact ellipse of each joint preset in millimetres, standing (solid, after 600 s) and
     walking (dashed, at the peak), from the stored runs."""
@@ -361,10 +423,11 @@ def preset_contacts(data=None):
             ax.plot(a1 * np.cos(angle), a2 * np.sin(angle), style, color=f"C{i}",
                     label=joint if activity == "standing" else None)
     ax.set(aspect="equal", xlabel="$x_1$ (mm), the more curved direction", ylabel="$x_2$ (mm)")
-    ax.legend(fontsize="small", loc="center left", bbox_to_anchor=(1.02, 0.5), title="solid: standing\ndashed: walking")
+    ax.legend(loc="center left", bbox_to_anchor=(1.02, 0.5), title="solid: standing\ndashed: walking")
     return fig
 
 
+@_styled
 def preset_effects(data=None):
     """How much the paper's tangential term changes each preset: the numerical reference of the paper's model
     (derived sign) against zero order, in per cent, for the approach, the peak pressure and the contact area,
@@ -381,12 +444,13 @@ def preset_effects(data=None):
         ax.bar(x + (q - 1) * width, change, width, label=label, color=f"C{q}", hatch=["", "//", ".."][q],
                edgecolor="black", linewidth=0.5)
     ax.axhline(0, color="black", lw=0.5)
-    ax.set_xticks(x, [n.replace(", ", "\n") for n in names], fontsize="small")
+    ax.set_xticks(x, [n.replace(", ", "\n") for n in names])
     ax.set(ylabel="change by the tangential term (%)")
-    ax.legend(fontsize="small")
+    ax.legend()
     return fig
 
 
+@_styled
 def physical_explorer(h1: float = 2.15, h2: float = 2.25, mu1: float = 0.25, mu2: float = 0.39, k1: float = 1.2,
                       k2: float = 3.0, R11: float = 39.0, R21: float = 20.0, R12: float = math.inf,
                       R22: float = -22.0, F: float = 560.0, t: float = 600.0):
@@ -408,7 +472,7 @@ def physical_explorer(h1: float = 2.15, h2: float = 2.25, mu1: float = 0.25, mu2
     first, second = ("second", "first") if joint.swapped else ("first", "second")
     ax.set(aspect="equal", xlabel=f"$x_1$ (mm), the joint's {first} direction",
            ylabel=f"$x_2$ (mm), {second} direction")
-    ax.legend(fontsize="small", loc="upper right")
+    ax.legend(loc="upper right")
     e2 = "n/a" if g["e2"] is None else f"{g['e2']:.3f}"
     lines = [f"$e_1 = {g['e1']:.3f}$,   $e_2 = $ {e2}",
              rf"$\mu = Am = {g['mu']:.3g}$ Pa/m$^4$",
@@ -430,6 +494,7 @@ def physical_explorer(h1: float = 2.15, h2: float = 2.25, mu1: float = 0.25, mu2
 IDENTITY_MODEL = ContactModel(e1=0.6, e2=0.8, mu=2.0, chi=1.0, eps=0.1)
 
 
+@_styled
 def identity_convergence(model: ContactModel = IDENTITY_MODEL,
                          load: PiecewiseLinearLoad = DEFAULT_STEP, t_max: float = 2.0, steps: int = 10,
                          nodes=(20, 40, 80), runs=None):
@@ -455,7 +520,7 @@ def identity_convergence(model: ContactModel = IDENTITY_MODEL,
            title=rf"numerical reference, $\varepsilon={model.eps:g}$, $t={t_max:g}$")
     ax.set_xticks(nodes, labels=[str(n) for n in nodes])
     ax.minorticks_off()
-    ax.legend(fontsize="small", loc="lower left")
+    ax.legend(loc="lower left")
     return fig
 
 
@@ -468,6 +533,7 @@ def preset_thickness_ratios(data=None) -> dict:
             for name, run in data.items()}
 
 
+@_styled
 def thin_layer_errors(rows=None, e1s=(0.5, 0.7, 1.0), presets=None):
     """The thin-layer model's error at equal approach against ContactMechanics (three-dimensional, incompressible,
     bonded layer): |ratio - 1| for the force, the contact area and the peak pressure against h/b, log-log, with the
@@ -493,11 +559,11 @@ def thin_layer_errors(rows=None, e1s=(0.5, 0.7, 1.0), presets=None):
                 ax.axvline(hb, color="grey", lw=0.6, ls=":")
         ax.set(xlabel="$h/b$", title=title)
     axes[0].set(ylabel="relative error of the thin-layer model")
-    axes[0].legend(fontsize="small", loc="upper left")
+    axes[0].legend(loc="upper left")
     ymin = axes[0].get_ylim()[0]
     for name, hb in presets.items():
         if "standing" in name:
-            axes[2].text(hb, ymin * 1.5, " " + name.split(",")[0], rotation=90, fontsize="x-small", color="grey",
+            axes[2].text(hb, ymin * 1.5, " " + name.split(",")[0], rotation=90, fontsize=9, color="grey",
                          va="bottom")
     return fig
 
