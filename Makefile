@@ -4,7 +4,8 @@ PYTHON ?= $(shell command -v python3.11 || command -v python3)
 VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
-NOTEBOOKS := $(wildcard book/*.ipynb)
+# the gallery shows the figures the chapters store, so it runs last
+NOTEBOOKS := $(filter-out book/gallery.ipynb,$(wildcard book/*.ipynb))
 # Use the kernel of this venv, whatever kernels the user has elsewhere
 export JUPYTER_PREFER_ENV_PATH := 1
 export MPLBACKEND := Agg
@@ -54,10 +55,12 @@ test-random: $(STAMP)
 ## notebooks: re-execute every chapter and store its outputs in place
 notebooks: $(STAMP)
 	$(BIN)/python tools/execute_notebooks.py $(NOTEBOOKS)
+	$(BIN)/python -m cartilage gallery
+	$(BIN)/python tools/execute_notebooks.py book/gallery.ipynb
 
-## figures: regenerate every figure of the book as PNG into figures/
+## figures: regenerate every figure of the book as PNG and PDF into figures/ (python -m cartilage figures --help)
 figures: $(STAMP)
-	$(BIN)/python -m cartilage.figures figures
+	$(BIN)/python -m cartilage figures --out figures
 
 ## verification-data: recompute the stored asymptotics-vs-numerics runs of the verification chapter (~1 min)
 verification-data: $(STAMP)

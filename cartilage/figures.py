@@ -3,10 +3,11 @@
 Each function returns a :class:`matplotlib.figure.Figure` of fixed size and
 computes nothing itself: the numbers come from the library. The figures are
 made without pyplot, so no global figure registry is touched; in a notebook
-they display through the inline backend's formatter. Regenerate all figures as
-PNG files with
+they display through the inline backend's formatter. Which chapter shows which
+figure, with which parameters, is listed in :mod:`cartilage.gallery`; regenerate
+all figures as PNG and PDF files with
 
-    python -m cartilage.figures OUTDIR
+    python -m cartilage figures --out OUTDIR
 """
 
 from __future__ import annotations
@@ -14,7 +15,6 @@ from __future__ import annotations
 import functools
 import math
 import sys
-from pathlib import Path
 
 import matplotlib
 import numpy as np
@@ -589,18 +589,11 @@ FIGURES = {
 
 
 def main(argv=None) -> int:
-    argv = sys.argv[1:] if argv is None else argv
-    out = Path(argv[0] if argv else "figures")
-    out.mkdir(parents=True, exist_ok=True)
-    for name, make in FIGURES.items():
-        fig = make()
-        fig.savefig(out / f"{name}.png", dpi=120)
-        print(out / f"{name}.png")
-    data, _ = verification.load()
-    for quantity in ("delta", "peak", "aspect"):
-        asymptotic_errors(data, quantity).savefig(out / f"asymptotic_errors_{quantity}.png", dpi=120)
-        print(out / f"asymptotic_errors_{quantity}.png")
-    return 0
+    """``python -m cartilage.figures DIR``: the older spelling of ``python -m cartilage figures --out DIR``."""
+    from . import gallery
+
+    argv = sys.argv[1:] if argv is None else list(argv)
+    return gallery.main(["--out", argv[0]] if argv and not argv[0].startswith("-") else argv)
 
 
 if __name__ == "__main__":

@@ -24,7 +24,8 @@ import re
 from functools import lru_cache
 from pathlib import Path
 
-__all__ = ["PAPER", "STORED", "COMMAND", "equation_numbers", "labels", "sections", "usage", "table_html", "write"]
+__all__ = ["PAPER", "STORED", "COMMAND", "equation_numbers", "labels", "sections", "unlabelled", "usage",
+           "table_html", "write"]
 
 #: the paper's LaTeX source, shared with the compendium (``../shared/paper/paper.tex`` of the repository)
 PAPER = Path(__file__).resolve().parent.parent.parent / "shared" / "paper" / "paper.tex"
@@ -47,7 +48,7 @@ def _source(path) -> str:
 @lru_cache(maxsize=4)
 def _scan(path: str):
     text = _source(path)
-    section, number, numbers, titles = 0, 0, {}, {}
+    section, number, numbers, titles, unlabelled = 0, 0, {}, {}, []
     env = None  # the numbered display environment we are in: (name, rows?)
     row_labels, row_numbered = [], True
 
@@ -55,6 +56,7 @@ def _scan(path: str):
         nonlocal number, row_labels, row_numbered
         if row_numbered:
             number += 1
+            unlabelled.append((section, number))
         for label in row_labels:
             # a label in an unnumbered eqnarray row: LaTeX stepped the counter at the row's start, so it shows
             # the number the next numbered row gets
@@ -85,7 +87,9 @@ def _scan(path: str):
             raise ValueError(f"\\tag in {path}: an explicit tag is not handled (near offset {m.start()})")
         elif token.startswith("\\\\") and env in _ROWS:
             close_row()
-    return numbers, titles
+    # the numbered rows that no label points to (a label in an unnumbered eqnarray row points to the next one)
+    unlabelled = [n for n in unlabelled if n not in set(numbers.values())]
+    return numbers, titles, unlabelled
 
 
 def _braced(text: str, start: int) -> str:
@@ -109,7 +113,7 @@ def equation_numbers(path=None) -> dict:
     computed from the LaTeX source at ``path``, or (``path=None``) the table stored from :data:`PAPER`."""
     if path is None:
         return dict(_stored()["numbers"])
-    numbers, _ = _scan(str(path))
+    numbers = _scan(str(path))[0]
     return {label: f"{s}.{n}" for label, (s, n) in numbers.items()}
 
 
@@ -124,6 +128,14 @@ def sections(path=None) -> dict:
     if path is None:
         return {int(k): v for k, v in _stored()["sections"].items()}
     return dict(_scan(str(path))[1])
+
+
+def unlabelled(path=None) -> list:
+    """The numbers the printed paper shows on rows that carry no label (continuation lines of a display): a
+    reader who finds one in the PDF will not find it in the book."""
+    if path is None:
+        return list(_stored()["unlabelled"])
+    return [f"{s}.{n}" for s, n in _scan(str(path))[2]]
 
 
 def sha256(path=PAPER) -> str:
@@ -143,7 +155,8 @@ def write(out_dir, path=PAPER) -> Path:
     out = Path(out_dir) / STORED.name
     out.parent.mkdir(parents=True, exist_ok=True)
     data = {"source": "../shared/paper/paper.tex (arXiv 1503.06206)", "sha256": sha256(path), "command": COMMAND,
-            "numbers": equation_numbers(path), "sections": {str(k): v for k, v in sections(path).items()}}
+            "numbers": equation_numbers(path), "unlabelled": unlabelled(path),
+            "sections": {str(k): v for k, v in sections(path).items()}}
     out.write_text(json.dumps(data, indent=1, ensure_ascii=False) + "\n", encoding="utf-8")
     return out
 
@@ -154,6 +167,8 @@ ROOT = Path(__file__).resolve().parent.parent
 #: where a label counts as checked: the tests, and the modules that derive or re-evaluate the paper's equations
 #: (sympy derivations and the identities as residuals), which the tests check in turn
 VERIFYING = ("tests", "cartilage/symbolic.py", "cartilage/identities.py")
+#: tests that cite labels only to check their printed numbers or the book's pages, not the equations
+NOT_VERIFYING = ("test_paper.py", "test_gallery.py")
 
 
 def _cites(text: str, label: str) -> bool:
@@ -202,7 +217,8 @@ def usage(root=ROOT, path=None) -> dict:
     chapters = _chapters(root)
     errata = _errata(root)
     verifying = "\n".join(p.read_text(encoding="utf-8") for name in VERIFYING
-                          for p in ([root / name] if name.endswith(".py") else sorted((root / name).rglob("*.py"))))
+                          for p in ([root / name] if name.endswith(".py") else sorted((root / name).rglob("*.py")))
+                          if p.name not in NOT_VERIFYING)
     library = "\n".join(p.read_text(encoding="utf-8") for p in sorted((root / "cartilage").glob("*.py")))
     out = {}
     for label, number in numbers.items():

@@ -109,3 +109,12 @@ def test_usage_statuses():
     # every label of the errata page is a label of the paper
     errata = paper._errata(paper.ROOT)
     assert set(errata) <= set(paper.equation_numbers())
+
+
+def test_unlabelled_numbers_are_the_gaps_latex_left():
+    # pdflatex's log of the same run showed 126 numbered rows: (2.1)-(2.24), (3.1)-(3.26), (4.1)-(4.50),
+    # (6.1)-(6.26); the rows without a label among them are 2.24, 4.14, 6.2 and 6.25 (read off the PDF)
+    assert paper.unlabelled() == ["2.24", "4.14", "6.2", "6.25"]
+    shown = {v for k, v in AUX.items() if "." in v and k not in SUBSECTIONS} | set(paper.unlabelled())
+    for section, last in (("2", 24), ("3", 26), ("4", 50), ("6", 26)):
+        assert {v for v in shown if v.split(".")[0] == section} == {f"{section}.{n}" for n in range(1, last + 1)}

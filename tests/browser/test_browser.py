@@ -7,7 +7,9 @@ which makes a missing browser a failure. The book must be built first (``make bo
 
 The browser resolves no host but 127.0.0.1 (``--host-resolver-rules``), so a page that needed the network would show
 it. On every page: no raw TeX in the rendered text, every image loaded, no console error, no request to another host,
-nothing wider than the page at 1280 px; across the book, no broken internal link. On every explorer: the first
+nothing wider than the page at 1280 px, and at a phone's 412 px no horizontal scrolling of the page (equations
+may scroll inside their own box there); across the book, no broken internal link, and every cited label of the
+paper followed by its printed number. On every explorer: the first
 drawing equals the library's numbers, and moving each slider changes what is drawn.
 """
 
@@ -31,6 +33,7 @@ BUILD = ROOT / "_build" / "html"
 CHROMIUM = os.environ.get("CHROMIUM", "/usr/bin/chromium")
 CHROMEDRIVER = os.environ.get("CHROMEDRIVER", "/usr/bin/chromedriver")
 WIDTH = 1280
+PHONE = 412
 
 pytestmark = pytest.mark.browser
 
@@ -164,6 +167,48 @@ def test_page(browser, site, page):
     assert not foreign, f"{page} requests other hosts: {foreign}"
     overflow = browser.execute_script(_OVERFLOW)
     assert not overflow, f"{page} is wider than its column at {WIDTH} px: {overflow[:5]}"
+
+
+@pytest.mark.parametrize("page", _pages() or ["index.html"])
+def test_page_on_a_phone(browser, site, page):
+    browser.set_window_size(PHONE, 900)
+    try:
+        _open(browser, urljoin(site, page))
+        width = browser.execute_script("return [document.documentElement.scrollWidth, window.innerWidth];")
+    finally:
+        browser.set_window_size(WIDTH, 1000)
+    assert width[0] <= width[1], f"{page} scrolls sideways at {PHONE} px: scrollWidth {width[0]} > {width[1]}"
+
+
+def test_cited_labels_show_printed_numbers():
+    """The paper's labels in the text carry the number the printed paper shows (cartilage.paper, tested against
+    pdflatex's own labels in tests/test_paper.py): ``EqFP_new`` (2.14) on the formulation page, and no cited label
+    without its number anywhere."""
+    from bs4 import BeautifulSoup
+
+    from cartilage import paper
+
+    if not _pages():
+        pytest.skip("no built book: run `make book` first")
+    numbers = paper.equation_numbers()
+    missing = []
+    for page in _pages():
+        soup = BeautifulSoup((BUILD / page).read_text(encoding="utf-8"), "html.parser")
+        article = soup.find("article") or soup
+        for code in article.find_all("code"):
+            label = code.get_text()
+            if label not in numbers or code.find_parent("pre") or code.find_parent(class_="highlight"):
+                continue
+            following = code.find_next_sibling()
+            after = code.next_sibling
+            shown = (following is not None and "paper-number" in (following.get("class") or [])
+                     and following.get_text().strip() == f"({numbers[label]})")
+            if not shown and not (isinstance(after, str) and after.strip().startswith(f"({numbers[label]})")):
+                missing.append(f"{page}: {label}")
+    assert not missing, f"labels without their printed number: {missing[:10]} ({len(missing)} in all)"
+    text = (BUILD / "book" / "formulation.html").read_text(encoding="utf-8")
+    assert "EqFP_new</span></code><span class=\"paper-number\">\u00a0(2.14)</span>" in text or \
+        "EqFP_new</span></code><span class=\"paper-number\">&nbsp;(2.14)</span>" in text
 
 
 def test_internal_links():

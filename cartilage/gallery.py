@@ -1,0 +1,250 @@
+"""Every figure of the book: which chapter shows it, the call that makes it, and the command that remakes them all.
+
+:data:`ENTRIES` lists the book's figures in reading order, each with the chapter's figure label (``fig-beta0``),
+the chapter, and the exact code that makes it: a few lines of set-up (loading stored data, building a model) and
+one call of a function of :mod:`cartilage.figures` with its parameters spelled out. The same code is
+
+* shown on the book's gallery page (``book/gallery.ipynb``, next to the figure as the chapter stored it and the
+  chapter's caption, read from the chapter notebook by :func:`captions`);
+* run by ``python -m cartilage figures [--out DIR] [--only LABEL ...]``, which writes every figure as PNG and PDF
+  (:func:`make_all`).
+
+``tests/test_gallery.py`` checks that the entries are exactly the figures of the chapters, each made by the same
+function, and runs the command on a subset.
+"""
+
+from __future__ import annotations
+
+import base64
+import json
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+__all__ = ["Entry", "ENTRIES", "BOOK", "entry", "make", "make_all", "captions", "stored_png", "show", "main"]
+
+#: the book's chapters
+BOOK = Path(__file__).resolve().parent.parent / "book"
+
+
+@dataclass(frozen=True)
+class Entry:
+    """One figure of the book: ``label`` (the chapter's ``fig-...`` name), ``chapter`` (notebook stem),
+    ``call`` (one call of a :mod:`cartilage.figures` function) and ``setup`` (code run before it)."""
+
+    label: str
+    chapter: str
+    call: str
+    setup: str = ""
+
+    @property
+    def function(self) -> str:
+        """The name of the :mod:`cartilage.figures` function that makes the figure."""
+        return self.call.split("(", 1)[0].removeprefix("figures.")
+
+    @property
+    def code(self) -> str:
+        """The code a reader runs to make the figure (imports included)."""
+        imports = ("from cartilage import ContactModel, RampLoad, StepLoad, figures, physical, reference, "
+                   "thin_layer, verification")
+        return "\n".join(part for part in (imports, self.setup, self.call) if part)
+
+
+_MODEL = "ContactModel(e1=0.6, e2=0.8, mu=2.0, chi=1.0)"
+_FIRST = "ContactModel(e1=0.6, e2=0.8, mu=2.0, chi=1.0, eps=0.05)"
+_TIMES = "times=(0.0, 1.0, 3.0, 10.0)"
+
+ENTRIES: tuple[Entry, ...] = (
+    Entry("fig-gap-readings", "formulation", "figures.gap_readings(R=1.0, strain=0.15)"),
+    Entry("fig-preset-contacts", "formulation", 'figures.preset_contacts(data["presets"])',
+          "data = physical.load_presets()  # stored runs: python -m cartilage.physical book/data"),
+    Entry("fig-preset-effects", "formulation", 'figures.preset_effects(data["presets"])',
+          "data = physical.load_presets()  # stored runs: python -m cartilage.physical book/data"),
+    Entry("fig-identity-convergence", "identities",
+          "figures.identity_convergence(m, StepLoad(1.0), runs=runs.values())",
+          "import numpy as np\n"
+          "m = ContactModel(e1=0.6, e2=0.8, mu=2.0, chi=1.0, eps=0.1)\n"
+          "t = np.linspace(0, 2, 11)\n"
+          "runs = {n: reference.solve(m, StepLoad(1.0), t, nodes=n) for n in (20, 40, 80)}"),
+    Entry("fig-beta0", "zero-order", "figures.beta0_curve(n=200)"),
+    Entry("fig-growing-ellipse", "zero-order", f"figures.growing_ellipse({_MODEL}, StepLoad(1.0), {_TIMES})"),
+    Entry("fig-pressure-profiles", "zero-order", f"figures.pressure_profiles({_MODEL}, StepLoad(1.0), {_TIMES})"),
+    Entry("fig-approach", "zero-order",
+          f'figures.approach_and_semi_axis({_MODEL}, {{"step F = 1": StepLoad(1.0), '
+          '"ramp to F = 1 at t = 2, then hold": RampLoad(0.5, t_hold=2.0)})'),
+    Entry("fig-first-order-coefficients", "first-order", f"figures.first_order_coefficients({_FIRST}, StepLoad(1.0))"),
+    Entry("fig-first-order-contours", "first-order",
+          f"figures.first_order_contours({_FIRST}, StepLoad(1.0), times=(0.0, 1.0, 10.0))"),
+    Entry("fig-eps-sensitivity", "first-order", "figures.eps_sensitivity(e1s=(0.3, 0.6, 1.0), e2s=(0.5, 1.0, 1.5))"),
+    Entry("fig-errors-delta", "verification", 'figures.asymptotic_errors(data, "delta")',
+          "data, _ = verification.load()  # stored runs: python -m cartilage.verification book/data"),
+    Entry("fig-errors-peak", "verification", 'figures.asymptotic_errors(data, "peak")',
+          "data, _ = verification.load()  # stored runs: python -m cartilage.verification book/data"),
+    Entry("fig-errors-aspect", "verification", 'figures.asymptotic_errors(data, "aspect")',
+          "data, _ = verification.load()  # stored runs: python -m cartilage.verification book/data"),
+    Entry("fig-theta-effect", "verification", "figures.theta_effect()"),
+    Entry("fig-thin-layer-errors", "thin-layer", "figures.thin_layer_errors(rows)",
+          "rows, _ = thin_layer.load()  # stored peer comparison: python -m cartilage.thin_layer book/data"),
+)
+
+
+def entry(label: str) -> Entry:
+    """The entry of a figure label; a clear error for an unknown one."""
+    for e in ENTRIES:
+        if e.label == label:
+            return e
+    raise KeyError(f"label: {label!r} is not a figure of the book; valid labels: {', '.join(e.label for e in ENTRIES)}")
+
+
+def make(label: str):
+    """Run an entry's code and return its :class:`matplotlib.figure.Figure`."""
+    e = entry(label)
+    namespace: dict = {}
+    exec(compile(e.code, f"<{e.label}>", "exec"), namespace)  # the code the gallery shows, nothing else
+    return eval(compile(e.call, f"<{e.label}>", "eval"), namespace)
+
+
+def make_all(out, labels=None, formats=("png", "pdf"), dpi: int = 150, progress=print) -> list:
+    """Make the figures ``labels`` (default: all) and save each as ``out/<label>.<format>``; returns the paths.
+    ``progress`` receives one line per figure (``None``: silent)."""
+    chosen = [entry(label) for label in labels] if labels else list(ENTRIES)
+    bad = [f for f in formats if f not in ("png", "pdf", "svg")]
+    if bad or not formats:
+        raise ValueError(f"formats: {bad or formats} not supported; choose from png, pdf, svg")
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    paths = []
+    for i, e in enumerate(chosen, 1):
+        start = time.perf_counter()
+        fig = make(e.label)
+        for fmt in formats:
+            path = out / f"{e.label.removeprefix('fig-')}.{fmt}"
+            fig.savefig(path, dpi=dpi, bbox_inches="tight")  # as the chapters show it
+            paths.append(path)
+        if progress:
+            progress(f"[{i:2d}/{len(chosen)}] {e.label:30s} {e.function:26s} {time.perf_counter() - start:5.1f} s"
+                     f"  -> {out / e.label.removeprefix('fig-')}.{{{','.join(formats)}}}")
+    return paths
+
+
+def _notebook(chapter: str, book=None) -> dict:
+    return json.loads((Path(book or BOOK) / f"{chapter}.ipynb").read_text(encoding="utf-8"))
+
+
+def _figure_cells(chapter: str, book=None) -> dict:
+    """``{label: cell}`` of the cells of a chapter that carry a figure label (``mystnb.figure.name``)."""
+    out = {}
+    for cell in _notebook(chapter, book)["cells"]:
+        name = cell.get("metadata", {}).get("mystnb", {}).get("figure", {}).get("name")
+        if name:
+            out[name] = cell
+    return out
+
+
+def chapter_figures(book=None) -> dict:
+    """``{label: (chapter, function)}`` of every labelled figure of the chapter notebooks, read from the
+    notebooks: the function is the :mod:`cartilage.figures` call of the cell's last line."""
+    out = {}
+    for path in sorted(Path(book or BOOK).glob("*.ipynb")):
+        if path.stem == "gallery":
+            continue
+        for label, cell in _figure_cells(path.stem, book).items():
+            last = "".join(cell["source"]).strip().splitlines()[-1]
+            out[label] = (path.stem, last.split("(", 1)[0].strip().removeprefix("figures."))
+    return out
+
+
+def captions(book=None) -> dict:
+    """``{label: caption}`` as the chapters print them."""
+    return {label: _figure_cells(e.chapter, book)[label]["metadata"]["mystnb"]["figure"]["caption"]
+            for e in ENTRIES for label in [e.label]}
+
+
+def stored_png(label: str, book=None) -> bytes:
+    """The PNG of a figure as its chapter notebook stores it (``make notebooks`` writes it)."""
+    e = entry(label)
+    cell = _figure_cells(e.chapter, book).get(label)
+    if cell is None:
+        raise KeyError(f"label: {label!r} is no longer a figure of {e.chapter}.ipynb")
+    for output in cell.get("outputs", []):
+        png = output.get("data", {}).get("image/png")
+        if png:
+            return base64.b64decode("".join(png) if isinstance(png, list) else png)
+    raise ValueError(f"{e.chapter}.ipynb stores no image for {label}: run make notebooks")
+
+
+def show(label: str, book=None):
+    """Display the stored figure in a notebook (the gallery page)."""
+    from IPython.display import Image
+
+    return Image(data=stored_png(label, book), format="png", width=680)
+
+
+def main(argv=None) -> int:
+    """``python -m cartilage figures [--out DIR] [--only LABEL ...] [--formats png,pdf]``."""
+    import argparse
+
+    parser = argparse.ArgumentParser(prog="python -m cartilage figures",
+                                     description="Regenerate every figure of the book as PNG and PDF.")
+    parser.add_argument("--out", default="figures", help="output folder (default: figures)")
+    parser.add_argument("--only", nargs="+", metavar="LABEL", help="figure labels, e.g. fig-beta0 (default: all)")
+    parser.add_argument("--formats", default="png,pdf", help="comma-separated formats (default: png,pdf)")
+    parser.add_argument("--list", action="store_true", help="list the figures and exit")
+    args = parser.parse_args(argv)
+    if args.list:
+        for e in ENTRIES:
+            print(f"{e.label:30s} {e.chapter:12s} {e.call}")
+        return 0
+    try:
+        paths = make_all(args.out, args.only, tuple(f.strip() for f in args.formats.split(",") if f.strip()))
+    except (KeyError, ValueError) as error:
+        parser.error(str(error.args[0]) if error.args else str(error))
+    print(f"{len(paths)} files in {args.out}")
+    return 0
+
+
+GALLERY_INTRO = """# Gallery of figures
+
+Every figure of the book, in reading order, as its chapter shows it, with the chapter's caption and the code that
+makes it: one call of a function of `cartilage.figures`, with its parameters. To make them all again, as PNG and
+PDF files, run
+
+```bash
+python -m cartilage figures --out figures        # all of them, with a progress line per figure
+python -m cartilage figures --only fig-beta0 --formats png
+python -m cartilage figures --list               # labels, chapters and calls
+```
+
+The images on this page are the ones the chapters store (this page runs no solver); the code under each is
+the code the command runs, and `tests/test_gallery.py` checks that each entry is made by the same function as
+the chapter's figure."""
+
+
+def write_notebook(path=None) -> Path:
+    """Write the gallery page: a heading, the chapter's caption and the code per figure, then the stored image.
+    Cell ids are fixed, so rewriting an unchanged gallery changes nothing."""
+    import nbformat
+
+    path = Path(path or BOOK / "gallery.ipynb")
+    cells = [nbformat.v4.new_markdown_cell(GALLERY_INTRO, id="gallery-intro"),
+             nbformat.v4.new_code_cell("from cartilage import gallery", id="gallery-import",
+                                       metadata={"tags": ["remove-cell"]})]
+    titles = {}
+    for e in ENTRIES:
+        nb = _notebook(e.chapter)
+        titles[e.chapter] = next(("".join(c["source"]).splitlines()[0][2:] for c in nb["cells"]
+                                  if c["cell_type"] == "markdown" and "".join(c["source"]).startswith("# ")),
+                                 e.chapter)
+    caps = captions()
+    for e in ENTRIES:
+        slug = e.label.removeprefix("fig-")
+        text = (f"## {{numref}}`{e.label}` of {{doc}}`{e.chapter}`\n\n{caps[e.label]}\n\n"
+                f"`cartilage.figures.{e.function}`:\n\n```python\n{e.code}\n```")
+        cells.append(nbformat.v4.new_markdown_cell(text, id=f"gallery-{slug}-text"))
+        cells.append(nbformat.v4.new_code_cell(f'gallery.show("{e.label}")', id=f"gallery-{slug}",
+                                               metadata={"tags": ["remove-input"]}))
+    nb = nbformat.v4.new_notebook(cells=cells, metadata={
+        "kernelspec": {"display_name": "Python 3 (cartilage)", "language": "python", "name": "python3"},
+        "language_info": {"name": "python"}})
+    nbformat.write(nb, path)
+    return path

@@ -1,0 +1,63 @@
+"""The gallery (cartilage.gallery) against the chapters, and ``python -m cartilage figures`` on a subset."""
+
+import io
+import json
+import struct
+
+import pytest
+
+from cartilage import __main__ as cli
+from cartilage import gallery
+
+
+def _png_size(data: bytes):
+    assert data[:8] == b"\x89PNG\r\n\x1a\n"
+    return struct.unpack(">II", data[16:24])
+
+
+def test_entries_are_the_chapters_figures_made_by_the_same_functions():
+    book = gallery.chapter_figures()
+    assert {e.label: (e.chapter, e.function) for e in gallery.ENTRIES} == book
+    assert len(gallery.ENTRIES) == len({e.label for e in gallery.ENTRIES}) == 16
+
+
+def test_gallery_page_is_up_to_date(tmp_path):
+    written = json.loads(gallery.write_notebook(tmp_path / "gallery.ipynb").read_text())
+    stored = json.loads((gallery.BOOK / "gallery.ipynb").read_text())
+    assert [("".join(c["source"]), c.get("id")) for c in written["cells"]] == \
+        [("".join(c["source"]), c.get("id")) for c in stored["cells"]], "run: python -m cartilage gallery"
+
+
+def test_command_makes_png_and_pdf_of_a_subset(tmp_path, capsys):
+    labels = ["fig-beta0", "fig-approach", "fig-errors-delta"]
+    assert cli.main(["figures", "--out", str(tmp_path), "--only", *labels]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert [line.split()[0] for line in lines[:3]] == ["[", "[", "["] or all("/3]" in line for line in lines[:3])
+    for label in labels:
+        stem = label.removeprefix("fig-")
+        assert (tmp_path / f"{stem}.pdf").read_bytes()[:5] == b"%PDF-"
+        width, height = _png_size((tmp_path / f"{stem}.png").read_bytes())
+        # the same figure size as the chapter's stored image (a different function or size would change it)
+        w0, h0 = _png_size(gallery.stored_png(label))
+        assert width / height == pytest.approx(w0 / h0, rel=0.02)
+
+
+def test_progress_names_each_figure(tmp_path):
+    out = io.StringIO()
+    gallery.make_all(tmp_path, ["fig-beta0"], formats=("png",), progress=lambda s: print(s, file=out))
+    assert "[ 1/1] fig-beta0" in out.getvalue() and "beta0_curve" in out.getvalue()
+
+
+@pytest.mark.parametrize("call, error, match", [
+    (lambda p: gallery.make_all(p, ["fig-nope"]), KeyError, "label"),
+    (lambda p: gallery.make_all(p, ["fig-beta0"], formats=("gif",)), ValueError, "formats"),
+    (lambda p: gallery.make_all(p, ["fig-beta0"], formats=()), ValueError, "formats"),
+])
+def test_bad_input(tmp_path, call, error, match):
+    with pytest.raises(error, match=match):
+        call(tmp_path)
+
+
+def test_unknown_command_prints_usage(capsys):
+    assert cli.main(["nonsense"]) == 2
+    assert "figures" in capsys.readouterr().out
