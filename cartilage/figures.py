@@ -329,27 +329,35 @@ def asymptotic_errors(data, quantity: str = "delta", early: int = 1, late: int =
     names = {"e1=0.6, e2=0.8": "$e_1=0.6$, $e_2=0.8$", "e1=1, e2=1": "$e_1=1$, $e_2=1$",
              "e1=0.3, e2=1": "$e_1=0.3$, $e_2=1$"}
     for ax, case in zip(axes, verification.CASES, strict=True):
+        shown = []  # every error drawn in this panel, for placing the slope guides below them
         for load, k, color in series:
             eps, e0, e1 = verification.errors(data, case, load, quantity, k)
             if e0.max() < 1e-12:  # the quantity does not change with eps (symmetry): nothing to measure
-                ax.text(0.5, 0.5, "no eps-effect\n(symmetry)", transform=ax.transAxes, ha="center")
                 continue
             if np.all(e0 > 0):
                 ax.loglog(eps, e0, "--", color=color, marker="o", ms=5, mfc="none")
+                shown.append(e0)
             if np.all(e1 > 0):
                 ax.loglog(eps, e1, "-", color=color, marker="s", ms=5)
+                shown.append(e1)
+        if not shown:
+            ax.text(0.5, 0.5, "no $\\varepsilon$-effect\n(symmetry)", transform=ax.transAxes, ha="center")
         ref = np.array([eps[0], eps[-1]])
-        ax.loglog(ref, 3e-2 * ref, ":", color="grey", lw=1)
-        ax.loglog(ref, 3e-1 * ref**2, ":", color="black", lw=1)
-        ax.set(title=names.get(case, case), xlabel=r"$\varepsilon$")
+        if shown:
+            # the guides run a factor 3 below the lowest error of the panel, so that they never hide data
+            low = np.min(shown, axis=0)
+            ax.loglog(ref, np.min(low / eps) / 3 * ref, ":", color="grey", lw=1.2)
+            ax.loglog(ref, np.min(low / eps**2) / 3 * ref**2, "-.", color="grey", lw=1.2)
+        ax.set(title=names.get(case, case), xlabel=r"$\varepsilon$", xscale="log", xlim=(eps[0] / 1.2, eps[-1] * 1.2))
         ax.set_xticks(eps, labels=[f"{e:g}" for e in eps])
         ax.minorticks_off()
     axes[0].set(ylabel=f"relative error of {quantity}")
     handles = [Line2D([], [], color=color, lw=6, label=f"{load}, $t={t[k]:g}$") for load, k, color in series]
     handles += [Line2D([], [], color="black", ls="-", marker="s", label="first order"),
                 Line2D([], [], color="black", ls="--", marker="o", mfc="none", label="zero order"),
-                Line2D([], [], color="grey", ls=":", label=r"slopes 1 and 2")]
-    fig.legend(handles=handles, loc="outside lower center", ncols=6, handlelength=2.2, columnspacing=1.2)
+                Line2D([], [], color="grey", ls=":", lw=1.2, label="slope 1"),
+                Line2D([], [], color="grey", ls="-.", lw=1.2, label="slope 2")]
+    fig.legend(handles=handles, loc="outside lower center", ncols=7, handlelength=2.2, columnspacing=1.0)
     return fig
 
 
@@ -373,7 +381,7 @@ def theta_effect(model: ContactModel = DEFAULT_FIRST_ORDER, load: PiecewiseLinea
     asym = (f.pressure(x1, 0.0, t=[t_max])[0] - z.pressure(x1, 0.0)[-1]) / model.eps
     ax.plot(x1, asym, "-", label="first order")
     ax.axvline(float(z.b[0]), color="grey", ls=":", lw=1)
-    ax.text(float(z.b[0]), ax.get_ylim()[1], " edge of the zone at t = 0", va="top")
+    ax.text(float(z.b[0]), 0.96, " edge of the zone at t = 0", va="top", transform=ax.get_xaxis_transform())
     ax.set(xlabel="$x_1$ ($x_2 = 0$)", ylabel=r"$[P(\varepsilon) - P(0)] / \varepsilon$",
            title=rf"$t={t_max:g}$, $\varepsilon={model.eps:g}$, $e_1={model.e1:g}$, $e_2={model.e2:g}$")
     ax.legend(loc="lower left")
@@ -559,12 +567,19 @@ def thin_layer_errors(rows=None, e1s=(0.5, 0.7, 1.0), presets=None):
                 ax.axvline(hb, color="grey", lw=0.6, ls=":")
         ax.set(xlabel="$h/b$", title=title)
     axes[0].set(ylabel="relative error of the thin-layer model")
-    axes[0].legend(loc="upper left")
+    from matplotlib.lines import Line2D
+
+    handles = [Line2D([], [], ls="none", marker=["o", "s", "^"][i], color=f"C{i}", ms=5, label=f"$e_1={e1:g}$")
+               for i, e1 in enumerate(e1s)]
+    handles += [Line2D([], [], ls="--", color="black", lw=0.8, label="fitted power law"),
+                Line2D([], [], ls=":", color="grey", lw=0.8, label="joint presets (standing)")]
+    fig.legend(handles=handles, loc="outside lower center", ncols=5)
+    # preset names at the bottom of the last panel, staggered in height so that neighbours do not overlap
     ymin = axes[0].get_ylim()[0]
-    for name, hb in presets.items():
-        if "standing" in name:
-            axes[2].text(hb, ymin * 1.5, " " + name.split(",")[0], rotation=90, fontsize=9, color="grey",
-                         va="bottom")
+    standing = sorted((hb, name.split(",")[0]) for name, hb in presets.items() if "standing" in name)
+    for j, (hb, name) in enumerate(standing):
+        axes[2].text(hb, ymin * (1.5 if j % 2 == 0 else 12.0), " " + name, rotation=90, fontsize=10, color="dimgrey",
+                     va="bottom")
     return fig
 
 

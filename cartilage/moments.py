@@ -44,9 +44,14 @@ def A(k, l, b, beta, e1, e2):
     r1 = _non_negative("e1", e1) ** 2 / beta**2
     r2 = _non_negative("e2", e2) ** 2 / beta**2
     total = 0.0
-    for i in range(k + 1):
-        for j in range(l + 1):
-            m = i + j
-            weight = factorial(2 * m) * factorial(2 * (n - m)) / (factorial(m) * factorial(n - m))
-            total = total + comb(k, i) * comb(l, j) * weight * r1**i * r2**j
-    return 2 * pi * b**2 * (b / 2) ** (2 * n) / (beta * (2 * n + 2) * factorial(n)) * total
+    with np.errstate(over="ignore", invalid="ignore"):  # an overflow is reported below, by name
+        for i in range(k + 1):
+            for j in range(l + 1):
+                m = i + j
+                weight = factorial(2 * m) * factorial(2 * (n - m)) / (factorial(m) * factorial(n - m))
+                total = total + comb(k, i) * comb(l, j) * weight * r1**i * r2**j
+        out = 2 * pi * b**2 * (b / 2) ** (2 * n) / (beta * (2 * n + 2) * factorial(n)) * total
+    if not np.all(np.isfinite(out)):
+        raise OverflowError(f"A({k}, {l}) overflows double precision for these b, beta, e1, e2: the moment exceeds "
+                            f"1.8e308 (lower k + l = {n}, or scale the zone: A scales like b^{2 * n + 2})")
+    return out

@@ -308,13 +308,19 @@ class Joint:
         return ContactModel(self.e1, self.e2, 1.0, chi, self.eps_hat(force)), sc
 
 
+def _deformable_thickness(joint) -> float:
+    """h1 + h2 over the layers that deform (finite shear modulus): the thickness the approach strains."""
+    return sum(layer.thickness for layer in joint.layers if math.isfinite(layer.shear_modulus))
+
+
 @dataclass(frozen=True)
 class PhysicalSolution:
     """A solution in SI units; arrays indexed like ``t`` (s).
 
     ``semi_axes`` (m): along the model's x1 (the more curved direction) and x2; ``axes`` says which of the
     joint's directions these are. ``approach`` (m): delta_*; ``peak_pressure`` (Pa): P at the centre;
-    ``area`` (m^2); ``strain``: delta_* / (h1 + h2). ``solution``: the dimensionless solution behind it.
+    ``area`` (m^2); ``strain``: delta_* / (h1 + h2), the thicknesses of the deformable layers (a rigid one,
+    ``Layer.rigid()``, does not count). ``solution``: the dimensionless solution behind it.
     """
 
     t: np.ndarray
@@ -377,7 +383,7 @@ def solve(joint: Joint, load: PiecewiseLinearLoad, t, order=0, steps: int = 400,
     note = f"semi_axes[:, 0] is along the joint's {names[0]} direction (the more curved), [:, 1] along its {names[1]}"
     return PhysicalSolution(t=t, order=order, semi_axes=np.asarray(axes) * sc.length, approach=approach,
                             peak_pressure=np.asarray(peak) * sc.pressure, area=np.asarray(area) * sc.length**2,
-                            strain=approach / sum(layer.thickness for layer in joint.layers), axes=note,
+                            strain=approach / _deformable_thickness(joint), axes=note,
                             model=model, scales=sc, solution=sol)
 
 

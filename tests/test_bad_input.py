@@ -121,6 +121,7 @@ BAD = [
     ("A-beta-zero", lambda: A(0, 0, 1.0, 0.0, 0.5, 0.5), ValueError, "beta"),
     ("A-b-nan", lambda: A(1, 1, math.nan, 1.0, 0.5, 0.5), ValueError, "b"),
     ("A-e1-nan", lambda: A(1, 1, 1.0, 1.0, math.nan, 0.5), ValueError, "e1"),
+    ("A-overflow", lambda: A(60, 0, 10.0, 0.01, 0.6, 0.8), OverflowError, "overflows"),
     ("A-e2-string", lambda: A(1, 1, 1.0, 1.0, 0.5, "x"), TypeError, "e2"),
     # zero order
     ("zero-model-dict", lambda: zero_order.solve({"e1": 0.5}, STEP, T), TypeError, "model"),

@@ -181,6 +181,9 @@ def test_special_case_is_one_rigid_flat_layer():
     assert joint.m * 2 * At == pytest.approx(3 / (2 * h2 * R1), rel=1e-14)  # coefficient of x1 dP/dx1
     assert joint.m * 2 * Bt == pytest.approx(3 / (2 * h2 * R2), rel=1e-14)  # of x2 dP/dx2 (printed: dP/dx1)
     assert joint.chi_printed == pytest.approx(joint.chi, rel=1e-14)  # the printed chi is right for one layer
+    # the strain is the cartilage's own: the rigid flat's nominal thickness does not count
+    res = physical.solve(joint, StepLoad(300.0), [0.0], order=0)
+    assert res.strain[0] == pytest.approx(res.approach[0] / h2, rel=1e-14)
 
 
 def test_axisymmetric_limit_is_a_circle_with_the_footnote_form():
