@@ -3,7 +3,7 @@ author: "The cartilage compendium team, after A.A. Koroleva, S.V. Rogosin and G.
 copyright: "2026"
 logo: ""
 only_build_toc_files: true
-exclude_patterns: [".venv/*", "_build/*", "README.md", "**/.ipynb_checkpoints/*", "tests/*", "cartilage/*", ".pytest_cache/*", ".hypothesis/*", ".ruff_cache/*", "figures/*", "*.egg-info/*", "book/_ext/*"]
+exclude_patterns: [".venv/*", "_build/*", "README.md", "**/.ipynb_checkpoints/*", "tests/*", "cartilage/*", ".pytest_cache/*", ".hypothesis/*", ".ruff_cache/*", "figures/*", "*.egg-info/*", "book/_ext/*", "book/_static/*"]
 
 execute:
   # Every build re-runs every chapter: jupyter-cache keys on cell code only and would miss library changes.
@@ -46,6 +46,9 @@ sphinx:
     # MathJax 3 served from the book itself, so equations render offline too
     - sphinx-mathjax-offline
   config:
+    # book/_static/book.css: long code wraps, tables and equations fit narrow screens
+    html_static_path: ["book/_static"]
+    html_css_files: ["book.css"]
     numfig: true
     math_numfig: true
     math_eqref_format: "({number})"

@@ -98,6 +98,13 @@ def browser(site, tmp_path_factory):
     driver.quit()
 
 
+def _frames(driver, n: int = 2) -> None:
+    """Wait until the browser has drawn n more frames (a new layout, Bokeh's redraw on the next frame)."""
+    driver.execute_async_script(
+        "const done = arguments[arguments.length - 1]; let n = arguments[0];"
+        "const step = () => (--n > 0 ? requestAnimationFrame(step) : done(1)); requestAnimationFrame(step);", n)
+
+
 def _open(driver, url):
     """Load a page, wait for it and for MathJax; return its console messages and requested URLs."""
     driver.get_log("browser")
@@ -113,7 +120,7 @@ def _open(driver, url):
         "  MathJax.startup.promise.then(() => done('typeset'), e => done('MathJax failed: ' + e)); }"
         "else { done('no MathJax'); }")
     assert state in ("typeset", "no MathJax"), state
-    time.sleep(0.2)
+    _frames(driver, 3)
     console = driver.get_log("browser")
     requests = []
     for entry in driver.get_log("performance"):
@@ -167,17 +174,23 @@ def test_page(browser, site, page):
     assert not foreign, f"{page} requests other hosts: {foreign}"
     overflow = browser.execute_script(_OVERFLOW)
     assert not overflow, f"{page} is wider than its column at {WIDTH} px: {overflow[:5]}"
-
-
-@pytest.mark.parametrize("page", _pages() or ["index.html"])
-def test_page_on_a_phone(browser, site, page):
-    browser.set_window_size(PHONE, 900)
+    # the same page at a phone's width (emulated: a desktop window cannot be narrower than 500 px): the page does
+    # not scroll sideways and no table or figure is wider than the screen; code and displayed equations may scroll
+    # inside their own box there
+    browser.execute_cdp_cmd("Emulation.setDeviceMetricsOverride",
+                            {"width": PHONE, "height": 900, "deviceScaleFactor": 1, "mobile": True})
     try:
-        _open(browser, urljoin(site, page))
-        width = browser.execute_script("return [document.documentElement.scrollWidth, window.innerWidth];")
+        _frames(browser)  # the new layout
+        width, wide = browser.execute_script(
+            "const W = window.innerWidth; return [[document.documentElement.scrollWidth, W], "
+            "[...document.querySelectorAll('article table, article img')]"
+            ".filter(e => e.getBoundingClientRect().right > W + 1)"
+            ".map(e => e.tagName + ' ' + Math.round(e.getBoundingClientRect().right))];")
     finally:
-        browser.set_window_size(WIDTH, 1000)
+        browser.execute_cdp_cmd("Emulation.clearDeviceMetricsOverride", {})
+    assert width[1] == PHONE, width
     assert width[0] <= width[1], f"{page} scrolls sideways at {PHONE} px: scrollWidth {width[0]} > {width[1]}"
+    assert not wide, f"{page}: wider than the phone's screen at {PHONE} px: {wide}"
 
 
 def test_cited_labels_show_printed_numbers():
@@ -193,6 +206,9 @@ def test_cited_labels_show_printed_numbers():
     numbers = paper.equation_numbers()
     missing = []
     for page in _pages():
+        # the list of all numbers (each label has its number in the next column), and the generated search page
+        if page in ("book/equations.html", "search.html", "genindex.html"):
+            continue
         soup = BeautifulSoup((BUILD / page).read_text(encoding="utf-8"), "html.parser")
         article = soup.find("article") or soup
         for code in article.find_all("code"):
@@ -283,7 +299,7 @@ def _ready(driver, explorer):
 
 
 def _snapshot(driver, element):
-    time.sleep(0.15)  # Bokeh redraws on the next animation frame
+    _frames(driver, 3)  # Bokeh redraws on the next animation frame
     return element.screenshot_as_png
 
 
@@ -299,10 +315,10 @@ def _move_every_control(driver, explorer, names):
     handles = driver.execute_script(_FIND, host, ".noUi-handle")
     sliders = [n for n in names if n != "load"]
     assert len(handles) == len(sliders), f"{explorer}: {len(handles)} slider handles for {sliders}"
+    picture = _snapshot(driver, host)  # the default view, which every slider starts from and returns to
     for name, handle in zip(sliders, handles, strict=True):
         before_value, before_text = _model(driver, explorer, name, "value"), _model(driver, explorer, "text", "text")
         at_end = before_value >= _model(driver, explorer, name, "end")
-        picture = _snapshot(driver, host)
         ActionChains(driver).click(handle).send_keys(Keys.ARROW_LEFT if at_end else Keys.ARROW_RIGHT).perform()
         after_value = _model(driver, explorer, name, "value")
         assert after_value != before_value, f"{explorer}: the {name} slider did not move"
