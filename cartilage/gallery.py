@@ -45,10 +45,18 @@ class Entry:
     @property
     def code(self) -> str:
         """The code a reader runs to make the figure (imports included)."""
-        imports = ("from cartilage import ContactModel, RampLoad, StepLoad, figures, physical, reference, "
-                   "thin_layer, verification")
-        return "\n".join(part for part in (imports, self.setup, self.call) if part)
+        import re
 
+        body = "\n".join(part for part in (self.setup, self.call) if part)
+        used = [name for name in _IMPORTABLE if re.search(rf"\b{name}\b", body)]
+        lines = body.splitlines()
+        other_imports = [line for line in lines if line.startswith("import ")]
+        rest = [line for line in lines if not line.startswith("import ")]
+        return "\n".join([*other_imports, f"from cartilage import {', '.join(used)}", *rest])
+
+
+#: the names of ``cartilage`` an entry's code may use (imported when it does)
+_IMPORTABLE = ("ContactModel", "RampLoad", "StepLoad", "figures", "physical", "reference", "thin_layer", "verification")
 
 _MODEL = "ContactModel(e1=0.6, e2=0.8, mu=2.0, chi=1.0)"
 _FIRST = "ContactModel(e1=0.6, e2=0.8, mu=2.0, chi=1.0, eps=0.05)"
@@ -238,8 +246,8 @@ def write_notebook(path=None) -> Path:
     caps = captions()
     for e in ENTRIES:
         slug = e.label.removeprefix("fig-")
-        text = (f"## {{numref}}`{e.label}` of {{doc}}`{e.chapter}`\n\n{caps[e.label]}\n\n"
-                f"`cartilage.figures.{e.function}`:\n\n```python\n{e.code}\n```")
+        text = (f"## {titles[e.chapter]}: `{e.function}`\n\n{{numref}}`{e.label}` of {{doc}}`{e.chapter}`. "
+                f"{caps[e.label]}\n\nMade by `cartilage.figures.{e.function}`:\n\n```python\n{e.code}\n```")
         cells.append(nbformat.v4.new_markdown_cell(text, id=f"gallery-{slug}-text"))
         cells.append(nbformat.v4.new_code_cell(f'gallery.show("{e.label}")', id=f"gallery-{slug}",
                                                metadata={"tags": ["remove-input"]}))

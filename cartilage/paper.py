@@ -175,12 +175,18 @@ def _cites(text: str, label: str) -> bool:
     return re.search(r"(?<![A-Za-z0-9_{}])" + re.escape(label) + r"(?![A-Za-z0-9_({])", text) is not None
 
 
+#: pages that list labels (notation, course outline, gallery, this list) without deriving or using the equations
+PAGES_THAT_ONLY_LIST = ("course", "notation", "gallery", "equations")
+
+
 def _chapters(root: Path) -> dict:
     """``{page name: (title, prose)}`` of the book's chapters: Markdown files and the Markdown cells of notebooks."""
     import json
 
     out = {}
     for path in sorted((root / "book").glob("*")):
+        if path.stem in PAGES_THAT_ONLY_LIST:
+            continue
         if path.suffix == ".md":
             text = path.read_text(encoding="utf-8")
         elif path.suffix == ".ipynb":
