@@ -42,9 +42,9 @@ test-notebooks: $(STAMP)
 test-book: $(STAMP)
 	$(BIN)/jupyter-book build . -W -n --keep-going
 
-## test-browser: the built book in headless Chromium (skips without chromium unless REQUIRE_BROWSER=1)
+## test-browser: the built book in headless Chromium, two browsers in parallel (skips without chromium unless REQUIRE_BROWSER=1)
 test-browser: $(STAMP)
-	$(BIN)/python -m pytest -m browser -o addopts="" -p no:cacheprovider tests/browser
+	$(BIN)/python -m pytest -m browser -o addopts="" -p no:cacheprovider -n 2 tests/browser
 
 ## test-random: the property tests with fresh random examples (hypothesis profile "random"), SEEDS seeds
 SEEDS ?= 1 2 3 4 5 6 7 8
