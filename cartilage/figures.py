@@ -182,22 +182,35 @@ def zero_order_explorer(e1: float = DEFAULT_MODEL.e1, chi: float = DEFAULT_MODEL
 @_styled
 def first_order_coefficients(model: ContactModel = DEFAULT_FIRST_ORDER,
                              load: PiecewiseLinearLoad = DEFAULT_STEP, t_max: float = 10.0, n: int = 501):
-    """The shape of the first-order zone over time: eps a_ij b^4 (``Q1`` at the scale of the zone) and
-    the perturbation max |eps Q1| / Q0 on the boundary."""
+    """The shape of the first-order zone over time: eps a_ij b^4 (``Q1`` at the scale of the zone); the part of
+    ``Q1`` that is not a multiple of (x1^2 + beta^2 x2^2)^2 = b^4 (1 - Q0)^2, which alone would change the zone's size
+    but not its shape (a22 - 2 beta^2 a40 and a04 - beta^4 a40, at the same scale); and the perturbation
+    max |eps Q1| / Q0 on the boundary."""
     sol = first_order.solve(model, load, np.linspace(0.0, t_max, n))
-    fig = Figure(figsize=(9.0, 3.6), layout="constrained")
-    axes = fig.subplots(1, 2)
-    # a40 and a22 nearly coincide for this case: line style and marker tell them apart
+    fig = Figure(figsize=(12.0, 3.6), layout="constrained")
+    axes = fig.subplots(1, 3)
+    # a40 and a22 nearly coincide for this case: line style and marker tell them apart, and the middle panel
+    # plots what makes them differ
     for k, (row, name) in enumerate(zip(model.eps * sol.A, ["a_{40}", "a_{22}", "a_{04}"], strict=True)):
         axes[0].plot(sol.t, row, LINESTYLES[k], marker=MARKERS[k], markevery=(8 * k, 25), ms=6, mfc="none",
                      label=rf"$\varepsilon\,{name}\,b_1^4$")
     axes[0].set(xlabel="$t$", ylabel="coefficient of $Q_1$ in $x/b_1$")
     axes[0].legend()
-    axes[1].plot(sol.t, sol.perturbation)
-    axes[1].axhline(first_order.PERTURBATION_WARN, color="grey", ls=":", lw=1)
-    axes[1].text(sol.t[-1], first_order.PERTURBATION_WARN, "where the book calls it doubtful", ha="right",
+    # Q1 = c (x1^2 + beta^2 x2^2)^2 / b^4, a quartic of Q0 alone, would have a22 = 2 beta^2 a40, a04 = beta^4 a40
+    a40, a22, a04 = model.eps * sol.A
+    beta2 = sol.beta**2
+    axes[1].plot(sol.t, a22 - 2 * beta2 * a40, LINESTYLES[1], color="C1",
+                 label=r"$\varepsilon\,(a_{22} - 2\beta_1^2a_{40})\,b_1^4$")
+    axes[1].plot(sol.t, a04 - beta2**2 * a40, LINESTYLES[2], color="C2",
+                 label=r"$\varepsilon\,(a_{04} - \beta_1^4a_{40})\,b_1^4$")
+    axes[1].axhline(0, color="grey", lw=0.5)
+    axes[1].set(xlabel="$t$", ylabel="the part that changes the shape")
+    axes[1].legend()
+    axes[2].plot(sol.t, sol.perturbation)
+    axes[2].axhline(first_order.PERTURBATION_WARN, color="grey", ls=":", lw=1)
+    axes[2].text(sol.t[-1], first_order.PERTURBATION_WARN, "where the book calls it doubtful", ha="right",
                  va="bottom", color="grey")
-    axes[1].set(xlabel="$t$", ylabel=r"perturbation $\max_\Gamma |\varepsilon Q_1| / Q_0$",
+    axes[2].set(xlabel="$t$", ylabel=r"perturbation $\max_\Gamma |\varepsilon Q_1| / Q_0$",
                 ylim=(0, max(1.2 * sol.perturbation.max(), 1.1 * first_order.PERTURBATION_WARN)))
     return fig
 
