@@ -11,6 +11,8 @@ import sympy as sp
 from sympy.core.function import AppliedUndef
 from sympy.printing.latex import LatexPrinter
 
+from . import paper
+
 __all__ = ["symbols", "zero_order_coefficients", "zero_order_solution", "zero_order_force", "typeset",
            "thin_layer_displacements", "gap_kinematics"]
 
@@ -190,8 +192,10 @@ def typeset_system(system: dict, line: str = "{} = 0") -> str:
         if not line.endswith("= 0"):
             numerator = numerator / denominator
         numerator = sp.collect(sp.expand(numerator), s["eps"], sp.factor)
-        label = LABELS[name].replace("_", r"\_")
-        rows.append(rf"&\text{{coefficient of }} {sp.latex(_monomial(x1, x2, name))}\ (\texttt{{{label}}}):\\"
+        label = LABELS[name].replace("_", r"\_")  # \mathtt: MathJax's \texttt would print the backslashes
+        number = paper.equation_numbers().get(LABELS[name], "")
+        rows.append(rf"&\text{{coefficient of }} {sp.latex(_monomial(x1, x2, name))}\ "
+                    rf"(\mathtt{{{label}}}\ ({number})):\\"
                     + r"&\qquad " + line.replace("{}", typeset(numerator)))
     return r"\begin{aligned}" + r"\\[4pt]".join(rows) + r"\end{aligned}"
 

@@ -164,6 +164,12 @@ def test_page(browser, site, page):
     text = browser.execute_script(_TEXT)
     for marker in ("$$", "\\(", "\\[", "\\begin{"):
         assert marker not in text, f"raw TeX {marker!r} on {page}: ...{text[max(0, text.find(marker) - 80):][:200]}..."
+    # text inside typeset equations (MathJax's assistive MathML) with a backslash: TeX that MathJax did not read,
+    # such as \_ inside \texttt
+    leaked = browser.execute_script(
+        "return [...document.querySelectorAll('mjx-assistive-mml mtext, mjx-assistive-mml mi')]"
+        ".map(e => e.textContent).filter(t => t.includes('\\\\'));")
+    assert not leaked, f"raw TeX inside equations on {page}: {leaked[:5]}"
     broken = browser.execute_script(
         "return [...document.images].filter(i => !(i.complete && i.naturalWidth > 0)).map(i => i.src);")
     assert not broken, f"images not loaded on {page}: {broken}"
@@ -298,14 +304,42 @@ def _ready(driver, explorer):
     raise AssertionError(f"the {explorer} explorer did not draw")
 
 
-def _snapshot(driver, element):
-    _frames(driver, 3)  # Bokeh redraws on the next animation frame
-    return element.screenshot_as_png
+_CANVASES = """
+const [root] = arguments, out = [];
+const walk = node => { node.querySelectorAll("canvas").forEach(c => out.push(c.toDataURL()));
+  node.querySelectorAll("*").forEach(e => { if (e.shadowRoot) walk(e.shadowRoot); }); };
+walk(root); return out.join("|");
+"""
+
+
+def _drawing(driver, host, timeout: float = 5.0) -> str:
+    """What the explorer's plots show: the pixels of every canvas under ``host`` (not the sliders or texts), once
+    stable (two reads a few frames apart equal: Bokeh redraws on the next animation frame, later on a busy machine)."""
+    _frames(driver, 3)
+    shot, end = driver.execute_script(_CANVASES, host), time.monotonic() + timeout
+    while time.monotonic() < end:
+        _frames(driver, 3)
+        again = driver.execute_script(_CANVASES, host)
+        if again == shot:
+            return shot
+        shot = again
+    return shot
+
+
+def _changed(driver, host, picture, timeout: float = 5.0) -> bool:
+    """Whether the plots under ``host`` differ from ``picture`` (from :func:`_drawing`) within ``timeout`` seconds."""
+    end = time.monotonic() + timeout
+    while True:
+        _frames(driver, 3)
+        if driver.execute_script(_CANVASES, host) != picture:
+            return True
+        if time.monotonic() > end:
+            return False
 
 
 def _move_every_control(driver, explorer, names):
     """Move each slider by one step with the keyboard (and click the other load button): each must change its model's
-    value, the text and the picture. Each slider goes back before the next moves, so every move starts from the
+    value, the text and the plots' pixels. Each slider goes back before the next moves, so every move starts from the
     default view (two moves together can leave the model: R2 of both bones at 21 and -21 mm close the gap)."""
     from selenium.webdriver.common.action_chains import ActionChains
     from selenium.webdriver.common.keys import Keys
@@ -315,7 +349,8 @@ def _move_every_control(driver, explorer, names):
     handles = driver.execute_script(_FIND, host, ".noUi-handle")
     sliders = [n for n in names if n != "load"]
     assert len(handles) == len(sliders), f"{explorer}: {len(handles)} slider handles for {sliders}"
-    picture = _snapshot(driver, host)  # the default view, which every slider starts from and returns to
+    picture = _drawing(driver, host)  # the default view, which every slider starts from and returns to
+    assert picture, f"{explorer}: no canvas drawn"
     for name, handle in zip(sliders, handles, strict=True):
         before_value, before_text = _model(driver, explorer, name, "value"), _model(driver, explorer, "text", "text")
         at_end = before_value >= _model(driver, explorer, name, "end")
@@ -323,17 +358,17 @@ def _move_every_control(driver, explorer, names):
         after_value = _model(driver, explorer, name, "value")
         assert after_value != before_value, f"{explorer}: the {name} slider did not move"
         assert _model(driver, explorer, "text", "text") != before_text, f"{explorer}: {name} did not change the text"
-        assert _snapshot(driver, host) != picture, f"{explorer}: moving {name} changed nothing drawn"
+        assert _changed(driver, host, picture), f"{explorer}: moving {name} changed nothing drawn"
         ActionChains(driver).send_keys(Keys.ARROW_RIGHT if at_end else Keys.ARROW_LEFT).perform()
         step = _model(driver, explorer, name, "step")
         back = _model(driver, explorer, name, "value")  # noUiSlider rounds in binary: equal to a millionth of a step
         assert abs(back - before_value) < 1e-6 * step, f"{explorer}: {name} came back to {back}, not {before_value}"
     if "load" in names:
         buttons = driver.execute_script(_FIND, host, ".bk-btn")
-        picture = _snapshot(driver, host)
+        picture = _drawing(driver, host)
         inactive = [b for b in buttons if "bk-active" not in (b.get_attribute("class") or "")]
         inactive[0].click()
-        assert _snapshot(driver, host) != picture, f"{explorer}: the load buttons changed nothing drawn"
+        assert _changed(driver, host, picture), f"{explorer}: the load buttons changed nothing drawn"
 
 
 def test_zero_order_explorer(browser, site):
