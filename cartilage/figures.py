@@ -14,11 +14,13 @@ from __future__ import annotations
 
 import functools
 import math
+import re
 import sys
 
 import matplotlib
 import numpy as np
 from matplotlib.figure import Figure
+from matplotlib.lines import Line2D
 
 from . import first_order, identities, physical, reference, thin_layer, verification, zero_order
 from .loads import PiecewiseLinearLoad, RampLoad, StepLoad
@@ -333,14 +335,10 @@ def first_order_explorer(eps: float = 0.05, e1: float = DEFAULT_MODEL.e1, e2: fl
 def asymptotic_errors(data, quantity: str = "delta", early: int = 1, late: int = -1):
     """Errors of the zero-order (dashed) and first-order (solid) approximations against eps, one panel per
     gap shape, from the stored verification runs (:mod:`cartilage.verification`)."""
-    from matplotlib.lines import Line2D
-
     t = data["t"]
     fig = Figure(figsize=(10.0, 4.4), layout="constrained")
     axes = fig.subplots(1, len(verification.CASES), sharey=True)
     series = [("step", early, "C0"), ("step", late, "C1"), ("ramp", late, "C2")]
-    names = {"e1=0.6, e2=0.8": "$e_1=0.6$, $e_2=0.8$", "e1=1, e2=1": "$e_1=1$, $e_2=1$",
-             "e1=0.3, e2=1": "$e_1=0.3$, $e_2=1$"}
     for ax, case in zip(axes, verification.CASES, strict=True):
         shown = []  # every error drawn in this panel, for placing the slope guides below them
         for load, k, color in series:
@@ -361,7 +359,8 @@ def asymptotic_errors(data, quantity: str = "delta", early: int = 1, late: int =
             low = np.min(shown, axis=0)
             ax.loglog(ref, np.min(low / eps) / 3 * ref, ":", color="grey", lw=1.2)
             ax.loglog(ref, np.min(low / eps**2) / 3 * ref**2, "-.", color="grey", lw=1.2)
-        ax.set(title=names.get(case, case), xlabel=r"$\varepsilon$", xscale="log", xlim=(eps[0] / 1.2, eps[-1] * 1.2))
+        title = re.sub(r"e(\d)=([\d.]+)", r"$e_\1=\2$", case)  # "e1=0.6, e2=0.8" -> "$e_1=0.6$, $e_2=0.8$"
+        ax.set(title=title, xlabel=r"$\varepsilon$", xscale="log", xlim=(eps[0] / 1.2, eps[-1] * 1.2))
         ax.set_xticks(eps, labels=[f"{e:g}" for e in eps])
         ax.minorticks_off()
     axes[0].set(ylabel=f"relative error of {quantity}")
@@ -580,8 +579,6 @@ def thin_layer_errors(rows=None, e1s=(0.5, 0.7, 1.0), presets=None):
                 ax.axvline(hb, color="grey", lw=0.6, ls=":")
         ax.set(xlabel="$h/b$", title=title)
     axes[0].set(ylabel="relative error of the thin-layer model")
-    from matplotlib.lines import Line2D
-
     handles = [Line2D([], [], ls="none", marker=["o", "s", "^"][i], color=f"C{i}", ms=5, label=f"$e_1={e1:g}$")
                for i, e1 in enumerate(e1s)]
     handles += [Line2D([], [], ls="--", color="black", lw=0.8, label="fitted power law"),
@@ -594,26 +591,6 @@ def thin_layer_errors(rows=None, e1s=(0.5, 0.7, 1.0), presets=None):
         axes[2].text(hb, ymin * (1.5 if j % 2 == 0 else 12.0), " " + name, rotation=90, fontsize=10, color="dimgrey",
                      va="bottom")
     return fig
-
-
-FIGURES = {
-    "beta0_curve": beta0_curve,
-    "growing_ellipse": growing_ellipse,
-    "pressure_profiles": pressure_profiles,
-    "approach_and_semi_axis": approach_and_semi_axis,
-    "zero_order_explorer": zero_order_explorer,
-    "first_order_coefficients": first_order_coefficients,
-    "first_order_contours": first_order_contours,
-    "eps_sensitivity": eps_sensitivity,
-    "first_order_explorer": first_order_explorer,
-    "theta_effect": theta_effect,
-    "gap_readings": gap_readings,
-    "preset_contacts": preset_contacts,
-    "preset_effects": preset_effects,
-    "physical_explorer": physical_explorer,
-    "identity_convergence": identity_convergence,
-    "thin_layer_errors": thin_layer_errors,
-}
 
 
 def main(argv=None) -> int:

@@ -61,13 +61,15 @@ _IMPORTABLE = ("ContactModel", "RampLoad", "StepLoad", "figures", "physical", "r
 _MODEL = "ContactModel(e1=0.6, e2=0.8, mu=2.0, chi=1.0)"
 _FIRST = "ContactModel(e1=0.6, e2=0.8, mu=2.0, chi=1.0, eps=0.05)"
 _TIMES = "times=(0.0, 1.0, 3.0, 10.0)"
+_PRESETS = "data = physical.load_presets()  # stored runs: python -m cartilage.physical book/data"
+_VERIFICATION = "data, _ = verification.load()  # stored runs: python -m cartilage.verification book/data"
 
 ENTRIES: tuple[Entry, ...] = (
     Entry("fig-gap-readings", "formulation", "figures.gap_readings(R=1.0, strain=0.15)"),
     Entry("fig-preset-contacts", "formulation", 'figures.preset_contacts(data["presets"])',
-          "data = physical.load_presets()  # stored runs: python -m cartilage.physical book/data"),
+          _PRESETS),
     Entry("fig-preset-effects", "formulation", 'figures.preset_effects(data["presets"])',
-          "data = physical.load_presets()  # stored runs: python -m cartilage.physical book/data"),
+          _PRESETS),
     Entry("fig-identity-convergence", "identities",
           "figures.identity_convergence(m, StepLoad(1.0), runs=runs.values())",
           "import numpy as np\n"
@@ -85,11 +87,11 @@ ENTRIES: tuple[Entry, ...] = (
           f"figures.first_order_contours({_FIRST}, StepLoad(1.0), times=(0.0, 1.0, 10.0))"),
     Entry("fig-eps-sensitivity", "first-order", "figures.eps_sensitivity(e1s=(0.3, 0.6, 1.0), e2s=(0.5, 1.0, 1.5))"),
     Entry("fig-errors-delta", "verification", 'figures.asymptotic_errors(data, "delta")',
-          "data, _ = verification.load()  # stored runs: python -m cartilage.verification book/data"),
+          _VERIFICATION),
     Entry("fig-errors-peak", "verification", 'figures.asymptotic_errors(data, "peak")',
-          "data, _ = verification.load()  # stored runs: python -m cartilage.verification book/data"),
+          _VERIFICATION),
     Entry("fig-errors-aspect", "verification", 'figures.asymptotic_errors(data, "aspect")',
-          "data, _ = verification.load()  # stored runs: python -m cartilage.verification book/data"),
+          _VERIFICATION),
     Entry("fig-theta-effect", "verification", "figures.theta_effect()"),
     Entry("fig-thin-layer-errors", "thin-layer", "figures.thin_layer_errors(rows)",
           "rows, _ = thin_layer.load()  # stored peer comparison: python -m cartilage.thin_layer book/data"),
@@ -164,8 +166,8 @@ def chapter_figures(book=None) -> dict:
 
 def captions(book=None) -> dict:
     """``{label: caption}`` as the chapters print them."""
-    return {label: _figure_cells(e.chapter, book)[label]["metadata"]["mystnb"]["figure"]["caption"]
-            for e in ENTRIES for label in [e.label]}
+    return {e.label: _figure_cells(e.chapter, book)[e.label]["metadata"]["mystnb"]["figure"]["caption"]
+            for e in ENTRIES}
 
 
 def stored_png(label: str, book=None) -> bytes:

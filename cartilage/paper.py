@@ -100,7 +100,9 @@ def _braced(text: str, start: int) -> str:
     return " ".join(text[start:i - 1].split())
 
 
+@lru_cache(maxsize=1)
 def _stored() -> dict:
+    """The stored table, read once per process (callers copy what they return)."""
     import json
 
     if not STORED.exists():

@@ -52,12 +52,12 @@ def test_stored_table_has_its_columns_and_provenance(stored):
 
 def test_the_peer_was_used_correctly(stored):
     """Hertz: force and peak errors at 128 pixels below 1e-5 (measured: force 1.6e-6 to 3.1e-6, peak 2.3e-6 to
-    4.5e-6), falling with the pixel size;
-    the area (a pixel count) within 0.3 % (measured 0.15-0.22 %). The periodic cell: 8 h of margin against
-    16 h moves the force by less than 1e-6 (measured 5e-8). Incompressibility: 1 - 2 nu = 1e-10 against 1e-12
-    moves it by less than 1e-6 (measured 3e-8). Every case: the last refinement changes the force by less than
-    3e-4 and the area by less than 5e-3 (measured 1.1e-4 and 2.7e-3). These read stored peer results, which do not
-    change from machine to machine: the bounds are acceptance criteria for the peer, not rounding tolerances."""
+    4.5e-6), falling with the pixel size; the area (a pixel count) within 0.3 % (measured 0.15-0.22 %). The periodic
+    cell: 8 h of margin against 16 h moves the force by less than 1e-6 (measured 5e-8). Incompressibility:
+    1 - 2 nu = 1e-10 against 1e-12 moves it by less than 1e-6 (measured 3e-8). Every case: the last refinement
+    changes the force by less than 3e-4 and the area by less than 5e-3 (measured 1.1e-4 and 2.7e-3). These read
+    stored peer results, which do not change from machine to machine: the bounds are acceptance criteria for the
+    peer, not rounding tolerances."""
     rows, checks = stored
     finest = [r for r in checks["hertz"] if r["a_over_dx"] == 128]
     assert len(finest) == 3

@@ -2,8 +2,8 @@
 inline code (```EqFP_new```), the number the printed paper shows, "EqFP_new (2.14)".
 
 The numbers come from the paper's LaTeX source through :func:`cartilage.paper.equation_numbers` (tested in
-``tests/test_paper.py``), so none is typed by hand. Code blocks and code cells are left alone; a number already
-written after a label is not repeated.
+``tests/test_paper.py``), so none is typed by hand. Code blocks and code cells hold no inline literals, so they
+are left alone; a number already written after a label is not repeated.
 """
 
 from __future__ import annotations
@@ -17,7 +17,7 @@ def _number(app, doctree, docname) -> None:
     numbers = paper.equation_numbers()
     for node in list(doctree.findall(nodes.literal)):
         label = node.astext()
-        if label not in numbers or isinstance(node.parent, nodes.literal_block):
+        if label not in numbers:
             continue
         text = f"\u00a0({numbers[label]})"
         parent = node.parent
