@@ -24,7 +24,7 @@ ifeq ($(shell uname -m),x86_64)
 OTHER_MACHINE += OPENBLAS_CORETYPE=Sandybridge
 endif
 
-.PHONY: book lab test test-browser test-lib test-notebooks test-book test-random lint notebooks figures verification-data explorer-data paper-data preset-data peer-data fe-data bench clean
+.PHONY: book book-student lab test test-browser test-lib test-notebooks test-book test-random lint notebooks figures verification-data explorer-data paper-data preset-data peer-data fe-data bench clean
 
 $(STAMP): requirements.txt pyproject.toml
 	@$(PYTHON) -c 'import sys; assert sys.version_info[:2] == (3, 11), "Python 3.11 is required, found " + sys.version' \
@@ -39,6 +39,15 @@ $(STAMP): requirements.txt pyproject.toml
 book: $(STAMP)
 	$(BIN)/jupyter-book build . --keep-going
 	@echo "Open _build/html/index.html"
+
+## book-student: the book for a class, without the Solution and Answer dropdowns (in the pages and the downloadable
+## notebooks), into _build/student/_build/html; the configuration is _config.yml with hide_solutions: true
+book-student: $(STAMP)
+	mkdir -p _build/student
+	sed 's/^    hide_solutions: false$$/    hide_solutions: true/' _config.yml > _build/student/_config.yml
+	grep -q '^    hide_solutions: true$$' _build/student/_config.yml
+	$(BIN)/jupyter-book build . --config _build/student/_config.yml --path-output _build/student --keep-going
+	@echo "Open _build/student/_build/html/index.html"
 
 ## test: library tests, nbval on every chapter, the warning-free book build, the built book in a browser, ruff
 test: lint test-lib test-notebooks test-book test-browser

@@ -47,6 +47,10 @@ sphinx:
     gallery_images: book/_ext
     # book/_ext/paper_numbers.py: the printed equation number after every cited label, EqFP_new (2.14)
     paper_numbers: book/_ext
+    # book/_ext/exercises.py: answers only inside their dropdowns; hide_solutions (below) for a build for students
+    exercises: book/_ext
+    # book/_ext/citation.py: a "cite this" block from CITATION.cff and a link to the source on every page
+    citation: book/_ext
   extra_extensions:
     - sphinx_proof
     # MathJax 3 served from the book itself, so equations render offline too
@@ -55,6 +59,8 @@ sphinx:
     # book/_static/book.css: long code wraps, tables and equations fit narrow screens
     html_static_path: ["book/_static"]
     html_css_files: ["book.css"]
+    # true in the students' build (make book-student): no Solution or Answer, in the pages or the downloads
+    hide_solutions: false
     numfig: true
     math_numfig: true
     math_eqref_format: "({number})"

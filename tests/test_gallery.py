@@ -40,12 +40,17 @@ def test_every_figure_is_the_one_its_chapter_stores(label):
     in pixels and the same pixels. Measured here: no pixel differs. A figure function whose drawing changes fails:
     one curve moved up by a pixel changes 0.1 to 0.6 % of the pixels (measured on fig-beta0, fig-approach and
     fig-errors-delta); the allowance, 0.05 % of the pixels off by more than a quarter of full scale, is for
-    anti-aliasing that another machine's last bits may flip."""
+    anti-aliasing that another machine's last bits may flip. And its smallest text is at least MIN_TEXT_PX (10 px)
+    high in the chapter's column at 1280 px (COLUMN_PX, which the browser test measures)."""
     from matplotlib import image
+
+    from cartilage.site import figures
 
     stored = image.imread(io.BytesIO(gallery.stored_png(label)))
     buffer = io.BytesIO()
-    gallery.make(label).savefig(buffer, format="png", dpi=100, bbox_inches="tight")  # the chapters' inline figures
+    fig = gallery.make(label)
+    assert figures.smallest_text_px(fig) >= figures.MIN_TEXT_PX, "text too small at reading size: narrow the figure"
+    fig.savefig(buffer, format="png", dpi=100, bbox_inches="tight")  # the chapters' inline figures
     now = image.imread(io.BytesIO(buffer.getvalue()))
     assert now.shape == stored.shape, "the figure changed size: run make notebooks if that is intended"
     off = (abs(now[..., :3] - stored[..., :3]).max(axis=-1) > 0.25).mean()

@@ -4,6 +4,11 @@ inline code (```EqFP_new```), the number the printed paper shows, "EqFP_new (2.1
 The numbers come from the paper's LaTeX source through :func:`cartilage.site.paper.equation_numbers` (tested in
 ``tests/test_paper.py``), so none is typed by hand. Code blocks and code cells hold no inline literals, so they
 are left alone; a number already written after a label is not repeated.
+
+One numbering in the text, the paper's: a displayed equation of the book labelled after an equation of the paper
+(``eq-EqFP_new``) shows, and is referenced by, the paper's number (2.14); the book's own equations show and are
+referenced by a name (:data:`NAMES`), never by a count of the book's own. :func:`equation_tag` is the rule (tested in
+``tests/test_paper_numbers.py``).
 """
 
 from __future__ import annotations
@@ -28,6 +33,53 @@ def _number(app, doctree, docname) -> None:
         parent.insert(index + 1, nodes.inline(text, text, classes=["paper-number"]))
 
 
+#: the names of the book's own displayed equations (label without "eq-"), for the ones no equation of the paper has
+NAMES = {
+    "EqFP_new-f": "2.14",  # the paper's dimensionless form, written out in the formulation chapter
+    "EqForPhi-derived": "gap, derived",
+    "EqForPress-derived": "governing equation, derived",
+    "EqForPress_inf1-corrected": "one layer, corrected",
+    "EqForW-physical": "one layer, SI units",
+    "EqForW_n-physical": "two layers, SI units",
+    "M-bound": "moment bound",
+    "b0-from-load": "size from the load",
+    "closure": "closure",
+    "consistent-gap": "consistent gap",
+    "gap": "gap",
+    "lcp": "complementarity",
+    "scaled": "scaled problem",
+    "traction-complete": "complete first order",
+}
+
+
+def _plain(label: str) -> str:
+    return label.replace("{", "").replace("}", "")
+
+
+def equation_tag(label: str, numbers: dict) -> str:
+    """What the book shows for its displayed equation ``eq-<label>``: the paper's number if the label is one of the
+    paper's (braces aside, ``A_kl_int_fin`` is ``A_{kl}_int_fin``), else its name from :data:`NAMES`."""
+    plain = {_plain(k): v for k, v in numbers.items()}
+    if label in NAMES:
+        return NAMES[label]
+    if _plain(label) in plain:
+        return plain[_plain(label)]
+    raise KeyError(f"the book's equation eq-{label} is neither an equation of the paper nor named in NAMES "
+                   "(book/_ext/paper_numbers.py)")
+
+
+def _tags(app, env) -> None:
+    from cartilage.site import paper
+
+    numbers = paper.equation_numbers()
+    for figures in env.toc_fignumbers.values():
+        equations = figures.get("displaymath", {})
+        for node_id in equations:
+            if node_id.startswith("equation-eq-"):
+                equations[node_id] = (equation_tag(node_id[len("equation-eq-"):], numbers),)
+
+
 def setup(app):
     app.connect("doctree-resolved", _number)
+    app.connect("env-updated", _tags)
     return {"parallel_read_safe": True, "parallel_write_safe": True}

@@ -55,12 +55,27 @@ __all__ = [
     "tangential_schematic",
 ]
 
-#: the book's figure style: fonts readable at 100 % zoom where a 9-inch figure fills the 750-pixel text column
+#: the width in CSS pixels of a chapter's figure at a 1280-pixel window (the cell output's column; measured by the
+#: browser test), and the smallest text height a reader gets there: a figure wider than COLUMN_PX / 100 inches is
+#: scaled down, and its text with it (:func:`smallest_text_px`, checked for every figure by tests/test_gallery.py)
+COLUMN_PX = 672
+MIN_TEXT_PX = 10.0
+#: the book's figure style: 11-12 pt, which at 100 dpi and at most 9.5 inches wide is 10.8 px or more in the column
 STYLE = {"font.size": 12, "axes.titlesize": 12, "axes.labelsize": 12, "legend.fontsize": 11,
          "legend.title_fontsize": 11, "xtick.labelsize": 11, "ytick.labelsize": 11, "lines.linewidth": 1.8}
 #: curves are told apart by line style and marker as well as colour (print, colour blindness)
 LINESTYLES = ("-", "--", "-.", ":")
 MARKERS = ("o", "s", "^", "D", "v")
+
+
+def smallest_text_px(fig, column_px: float = COLUMN_PX) -> float:
+    """The height in CSS pixels of the figure's smallest text as a reader sees it in a column ``column_px`` wide:
+    the font size in points at the figure's dpi, scaled down with the figure where it is wider than the column."""
+    from matplotlib.text import Text
+
+    width = fig.get_size_inches()[0] * fig.dpi
+    sizes = [t.get_fontsize() for t in fig.findobj(Text) if t.get_visible() and t.get_text().strip()]
+    return min(sizes) * fig.dpi / 72 * min(1.0, column_px / width)
 
 
 def _styled(function):
@@ -186,7 +201,7 @@ def first_order_coefficients(model: ContactModel = cases.FIRST_ORDER,
     but not its shape (a22 - 2 beta^2 a40 and a04 - beta^4 a40, at the same scale); and the estimated error of the
     first-order approach (``error_estimate``: the identity delta01 missed) with the book's warning level."""
     sol = first_order.solve(model, load, np.linspace(0.0, t_max, n))
-    fig = Figure(figsize=(12.0, 3.6), layout="constrained")
+    fig = Figure(figsize=(9.5, 3.6), layout="constrained")
     axes = fig.subplots(1, 3)
     # a40 and a22 nearly coincide for this case: line style and marker tell them apart, and the middle panel
     # plots what makes them differ
@@ -235,7 +250,7 @@ def first_order_contours(model: ContactModel = cases.FIRST_ORDER,
     t = np.union1d(np.linspace(0.0, max(times), 401), times)
     sol = first_order.solve(model, load, t)
     z = zero_order.solve(ContactModel(model.e1, model.e2, model.mu, model.chi), load, t)
-    fig = Figure(figsize=(10.5, 4.2), layout="constrained")
+    fig = Figure(figsize=(9.5, 4.2), layout="constrained")
     axes = fig.subplots(1, 2)
     phi = np.linspace(0.0, np.pi / 2, 181)
     around = np.linspace(0.0, 2 * np.pi, 361)
@@ -273,7 +288,7 @@ def eps_sensitivity(e1s=(0.3, 0.6, 1.0), e2s=(0.5, 1.0, 1.5), e1: float = 0.6, e
     from matplotlib.lines import Line2D
 
     t = np.linspace(0.0, max(times), 201)
-    fig = Figure(figsize=(11.0, 7.0), layout="constrained")
+    fig = Figure(figsize=(9.5, 6.6), layout="constrained")
     subfigs = fig.subfigures(2, 1)
     axes = np.array([sub.subplots(1, 3, sharex=True) for sub in subfigs])
     rows = [[(e, e2) for e in e1s], [(e1, e) for e in e2s]]
@@ -325,7 +340,7 @@ def first_order_explorer(eps: float = FIRST["eps"], e1: float = FIRST["e1"], e2:
     axes[1].plot(x, z.pressure(0.0, x)[0], ":", color="C1")
     axes[1].set(xlabel="coordinate", ylabel="pressure",
                 title=rf"$\delta^{{(1)}}={sol.delta[k]:.4f}$, $\delta^{{(0)}}={z.delta[0]:.4f}$")
-    axes[1].legend(fontsize=9)
+    axes[1].legend(fontsize=11)
     return fig
 
 
@@ -334,7 +349,7 @@ def asymptotic_errors(data, quantity: str = "delta", early: int = 1, late: int =
     """Errors of the zero-order (dashed) and first-order (solid) approximations against eps, one panel per
     gap shape, from the stored verification runs (:mod:`cartilage.studies.verification`)."""
     t = data["t"]
-    fig = Figure(figsize=(10.0, 4.4), layout="constrained")
+    fig = Figure(figsize=(9.5, 4.4), layout="constrained")
     axes = fig.subplots(1, len(verification.CASES), sharey=True)
     series = [("step", early, "C0"), ("step", late, "C1"), ("ramp", late, "C2")]
     for ax, case in zip(axes, verification.CASES, strict=True):
@@ -556,7 +571,7 @@ def thin_layer_errors(rows=None, e1s=(0.5, 0.7, 1.0), joints=None):
     presets' h/b marked (dotted). From the stored comparison."""
     rows = thin_layer.load()[0] if rows is None else rows
     joints = presets.thickness_ratios() if joints is None else joints
-    fig = Figure(figsize=(10.0, 3.8), layout="constrained")
+    fig = Figure(figsize=(9.5, 3.8), layout="constrained")
     axes = fig.subplots(1, 3, sharey=True)
     labels = {"force_ratio": "force: $F_{3D}/F_{thin} - 1$", "area_ratio": "area: $1 - A_{3D}/A_{thin}$",
               "peak_ratio": "peak: $p_{3D}/p_{thin} - 1$"}
@@ -583,7 +598,7 @@ def thin_layer_errors(rows=None, e1s=(0.5, 0.7, 1.0), joints=None):
     ymin = axes[0].get_ylim()[0]
     standing = sorted((hb, name.split(",")[0]) for name, hb in joints.items() if "standing" in name)
     for j, (hb, name) in enumerate(standing):
-        axes[2].text(hb, ymin * (1.5 if j % 2 == 0 else 12.0), " " + name, rotation=90, fontsize=10, color="dimgrey",
+        axes[2].text(hb, ymin * (1.5 if j % 2 == 0 else 12.0), " " + name, rotation=90, fontsize=11, color="dimgrey",
                      va="bottom")
     return fig
 
@@ -601,7 +616,7 @@ def tangential_changes(rows=None, h_over_a: float = 0.1):
     h/a of the title filled, the others open) and each kinematic variant's first-order prediction (lines). From
     the stored finite-element runs."""
     rows = finite_strain.load()[0] if rows is None else rows
-    fig = Figure(figsize=(10.0, 4.2), layout="constrained")
+    fig = Figure(figsize=(9.5, 4.2), layout="constrained")
     axes = fig.subplots(1, 2, sharey=True)
     for ax, case in zip(axes, finite_strain.CASES, strict=True):
         for model, (marker, colour, label) in _MODEL_STYLE.items():
@@ -634,7 +649,7 @@ def surface_kinematics(result=None, strain: float = 0.01, model: str = "linear")
     applied to the finite-element pressure, ``-(h^2 / 2G) dp/ds``: the component along the surface and the
     horizontal one, over the approach, for cases S and P. From the stored finite-element runs."""
     result = finite_strain.load()[1] if result is None else result
-    fig = Figure(figsize=(10.0, 3.8), layout="constrained")
+    fig = Figure(figsize=(9.5, 3.8), layout="constrained")
     axes = fig.subplots(1, 2, sharey=True)
     for ax, case in zip(axes, finite_strain.CASES, strict=True):
         surface = next(s for s in result["surfaces"] if s["case"] == case and s["strain"] == strain

@@ -13,7 +13,7 @@ import re
 
 import numpy as np
 
-__all__ = ["below", "significant", "table_html"]
+__all__ = ["below", "significant", "table_html", "show_table", "parameters"]
 
 
 def below(values, limit: float, what: str = "the value") -> str:
@@ -37,12 +37,27 @@ def significant(value: float, noise: float, limit: float | None = None, digits: 
     return f"{value:.{digits - 1}e}"
 
 
-def table_html(header, rows, css: str = "table") -> str:
+def table_html(header, rows, css: str = "table", caption: str | None = None) -> str:
     """An HTML table (the book's tables are HTML, never a Python repr): ``header`` a list of column titles,
-    ``rows`` lists of cells already formatted as text (HTML allowed), as many as the titles."""
+    ``rows`` lists of cells already formatted as text (HTML allowed), as many as the titles; ``caption`` a line
+    above it."""
     head = "".join(f"<th>{h}</th>" for h in header)
     # each cell carries its column's title, which a phone shows before it (book/_static/book.css)
     labels = [re.sub(r"<[^>]+>", "", str(h)).replace('"', "&quot;") for h in header]
     body = "".join("<tr>" + "".join(f'<td data-label="{label}">{c}</td>' for label, c in zip(labels, row, strict=True))
                    + "</tr>" for row in rows)
-    return f'<table class="{css}"><thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>'
+    top = f"<caption>{caption}</caption>" if caption else ""
+    return f'<table class="{css}">{top}<thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>'
+
+
+def show_table(header, rows, caption: str | None = None) -> None:
+    """Display :func:`table_html` in a notebook (the chapters' one way to show a table)."""
+    from IPython.display import HTML, display
+
+    display(HTML(table_html(header, rows, caption=caption)))
+
+
+def parameters(model) -> str:
+    """A dimensionless case in words, as the chapters state it: "e₁ = 0.6, e₂ = 0.8, μ = 2, χ = 1, ε = 0"."""
+    names = (("e1", "e₁"), ("e2", "e₂"), ("mu", "μ"), ("chi", "χ"), ("eps", "ε"))
+    return ", ".join(f"{symbol} = {getattr(model, name):g}" for name, symbol in names)
