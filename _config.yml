@@ -71,6 +71,10 @@ sphinx:
     # the live ipywidgets explorers are for Jupyter; no widget manager from cdnjs/jsdelivr in the book
     nb_ipywidgets_js: {}
     mathjax3_config:
+      # typeset the equations as they scroll into view (MathJax's lazy typesetting, served with the rest): a long
+      # chapter no longer holds the browser's main thread for a second and more while it loads
+      loader:
+        load: ["ui/lazy"]
       tex:
         macros:
           K: "\\mathcal{K}"

@@ -118,3 +118,14 @@ def test_thin_layer_displacements_are_EqForW_physical():
     assert zero(chapter["u_profile"][0].subs(zeta, h) + h**2 / (2 * mu_s) * sp.diff(P, x1))
     laplacian = lambda f: sp.diff(f, x1, 2) + sp.diff(f, x2, 2)  # noqa: E731
     assert zero(chapter["w_top"] - h**3 / (3 * mu_s) * laplacian(P) - k * h * laplacian(I))
+
+
+def test_moment_hierarchy_is_the_librarys():
+    chapter = run_derivation("identities")
+    derived, printed_2N = symbolic.hierarchy(3)
+    from_printed, _ = symbolic.hierarchy(3, printed=True)
+    assert zero(chapter["derived"] - derived) and zero(chapter["printed_2N"] - printed_2N)
+    assert zero(chapter["from_printed_psi_j"] - from_printed)
+    # the erratum on Psi_j, independent of the library: the printed Psi_2N follows from the corrected recursion only
+    assert zero(chapter["derived"] - chapter["printed_2N"])
+    assert not zero(chapter["from_printed_psi_j"] - chapter["printed_2N"])

@@ -302,7 +302,7 @@ def test_physical_javascript_is_the_sympy_formulas():
 
 
 def test_explorer_data_budget(stored, zero_tables):
-    """The issue's budget: at most 5 MB of precomputed data an explorer (measured 0.21, 2.31 and 0.02 MB)."""
+    """The issue's budget: at most 5 MB of precomputed data an explorer (measured 0.21, 2.67 and 0.02 MB: the first order with its differences from zero order)."""
     sizes = {name: build().size for name, build in (("zero-order", lambda: explorers.zero_order_static(zero_tables)),
                                                      ("first-order", lambda: explorers.first_order_static(stored)),
                                                      ("physical", explorers.physical_static))}
@@ -317,3 +317,66 @@ def test_static_explorers_are_deterministic():
     assert runs[0] == runs[1]
     item = json.loads(runs[0].split('id="explorer-zero-order-item">')[1].split("</script>")[0].replace("<\\/", "</"))
     assert item["target_id"] == "explorer-zero-order"
+
+
+def _run_physical_js(settings, kinematics="none"):
+    """The physical explorer's whole callback (prelude, sympy's formulas, js/physical.js), run by Node.js at slider
+    settings with the tangential reading ``kinematics``: what its text says and the numbers evaluate() returns."""
+    from cartilage.site.explorers import static
+
+    code = static._js("prelude") + static.physical_code() + static._js("physical")
+    sliders = json.dumps({k: {"value": v} for k, v in settings.items()})
+    script = [f"const controls = new Map(Object.entries({sliders}));",
+              f"controls.set('kinematics', {{active: {physical.KINEMATICS.index(kinematics)}}});",
+              f"const kinematics = {json.dumps(list(physical.KINEMATICS))};",
+              "const zone = {}, zone0 = {}, div = {text: ''};",
+              "(function () {", code, "})();",
+              "console.log(JSON.stringify({text: div.text, r: (function () {", static._js("prelude"),
+              static.physical_code(), "return evaluate(); })()}));"]
+    out = subprocess.run([NODE, "-e", "\n".join(script)], capture_output=True, text=True, check=True).stdout
+    return json.loads(out)
+
+
+@pytest.mark.skipif(NODE is None and not os.environ.get("REQUIRE_NODE"),
+                    reason="node (Node.js) is not installed: the explorer's JavaScript is not run")
+@pytest.mark.parametrize("kinematics", physical.KINEMATICS)
+def test_physical_explorer_shows_each_tangential_reading(kinematics):
+    """The tangential weight the physical explorer shows for each reading is physical.Joint.eps_hat's (1e-10
+    relative), with its sign in words, at 6 random slider settings."""
+    shown = 0
+    for values in _random_settings(6):
+        try:
+            joint, _, _ = _physical_reference(values)
+        except ValueError:
+            continue
+        js = _run_physical_js(values, kinematics)
+        eps, e2 = joint.tangential_term(kinematics)
+        assert f"reading \u201c{kinematics}\u201d" in js["text"]
+        if e2 is None:
+            assert "not of the paper's form in this reading" in js["text"]
+            continue
+        w = joint.eps_hat(values["F"], kinematics)
+        assert f"ε̂ = {w:.3f} (" in js["text"].replace("-0.000", "0.000"), (values, js["text"])
+        words = "zero: no tangential term" if w == 0 else ("positive" if w > 0 else "negative")
+        assert words in js["text"]
+        if kinematics == "consistent":
+            assert js["r"]["eps_hat_consistent"] == pytest.approx(w, rel=1e-10)
+        shown += 1
+    assert shown >= 3
+
+
+@pytest.mark.skipif(NODE is None and not os.environ.get("REQUIRE_NODE"),
+                    reason="node (Node.js) is not installed: the explorer's JavaScript is not run")
+@pytest.mark.parametrize("change, limit", [({"h1": 0.5, "h2": 0.5, "mu1": 0.05, "mu2": 0.05, "F": 3000.0}, "strain"),
+                                           ({"R11": 10.0, "R21": 10.0, "R12": 10.0, "R22": 10.0, "mu1": 0.05,
+                                             "mu2": 0.05, "h1": 5.0, "h2": 5.0, "F": 3000.0}, "zone_over_radius")])
+def test_physical_explorer_warns_in_words(change, limit):
+    """A large strain, or a zone wider than the bones' radii, makes the explorer say "Outside the model" with the
+    limit's own words (physical.LIMITS), as physical.solve finds it."""
+    values = {k: v[0] for k, v in explorers.SLIDERS["physical"].items()} | change
+    _, res, _ = _physical_reference(values)
+    assert limit in [f.name for f in res.validity]
+    text = _run_physical_js(values)["text"]
+    what = next(L.what for L in physical.LIMITS if L.name == limit)
+    assert "Outside the model" in text and what in text, text
+    print(limit, [f"{f.name} = {f.value:.2f}" for f in res.validity])

@@ -77,3 +77,56 @@ def test_tables_are_html_with_their_titles_on_every_cell():
     assert html.count("<th>") == 2 and '<td data-label="F/Fthin">1.04</td>' in html
     with pytest.raises(ValueError):
         report.table_html(["a", "b"], [["1"]])
+
+
+#: the longest line of a plain-text output: the cell output's column at 1280 px (figures.COLUMN_PX, 672 px) holds
+#: 77 characters of the book's 14 px monospace font (8.4 px a character, 32 px of padding; measured in Chromium);
+#: a longer line scrolls sideways
+TEXT_COLUMNS = 77
+#: what a Python repr looks like in an output: a constructor call with keywords, a dict or list literal of the code
+_REPR = re.compile(r"\b[A-Z]\w*\((?:\w+=)|\{'\w+': |\[\{|^<\w[\w.]* object at 0x|\bnp\.float64\(|array\(\[", re.M)
+#: a table printed as text: three or more lines that split into columns at " | "
+_TEXT_TABLE = re.compile(r"(?:^.*\S \| \S.*\n){3,}", re.M)
+
+
+def _shown(cell):
+    """The outputs a reader sees, as text: the HTML where there is HTML, else the plain text (widgets' states and
+    the outputs the book removes are not shown)."""
+    if set(cell["metadata"].get("tags", [])) & {"remove-output", "remove-cell"}:
+        return
+    for output in cell.get("outputs", []):
+        data = output.get("data", {})
+        if "text" in output:
+            yield "text", "".join(output["text"])
+        elif "text/html" in data:
+            yield "html", _SCRIPT.sub("", "".join(data["text/html"]))
+        elif "text/plain" in data and not {"image/png", "text/latex", "text/markdown"} & set(data):
+            yield "text", "".join(data["text/plain"])
+
+
+def layout_problems(kind: str, text: str) -> list:
+    """What a reader should not see in an output: a Python repr, a text line wider than the column, a text table."""
+    found = [f"a Python repr: {m.group(0)!r}" for m in _REPR.finditer(re.sub(r"<[^>]+>", "", text))]
+    if kind == "text":
+        found += [f"a line of {len(line)} characters (the column holds {TEXT_COLUMNS})" for line in text.splitlines()
+                  if len(line) > TEXT_COLUMNS]
+        found += [f"a table as text (make it report.show_table): {m.group(0).splitlines()[0]!r}"
+                  for m in _TEXT_TABLE.finditer(text)]
+    return found
+
+
+def test_the_layout_rules_see_reprs_wide_lines_and_text_tables():
+    assert layout_problems("text", "ContactModel(e1=0.6, e2=0.8, mu=2.0, chi=1.0, eps=0.0)")
+    assert layout_problems("text", "settings: {'mu': 2.0, 'chi': 1.0}") and layout_problems("text", "x" * 81)
+    assert layout_problems("text", "a | b\n1 | 2\n3 | 4\n")
+    assert layout_problems("html", "<td>StepLoad(F0=1.0)</td>")
+    assert not layout_problems("text", "the book's default case: e₁ = 0.6, e₂ = 0.8, μ = 2, χ = 1, ε = 0")
+    assert not layout_problems("html", "<table><tr><td>e<sub>1</sub> = 0.6 | 2</td></tr></table>" + "x" * 200)
+
+
+@pytest.mark.parametrize("notebook", NOTEBOOKS, ids=lambda p: p.name)
+def test_no_output_a_reader_sees_is_a_repr_a_wide_line_or_a_text_table(notebook):
+    cells = json.loads(notebook.read_text())["cells"]
+    found = [f"cell {i}: {p}" for i, cell in enumerate(cells) if cell["cell_type"] == "code"
+             for kind, text in _shown(cell) for p in layout_problems(kind, text)]
+    assert not found, "\n".join(found)

@@ -34,7 +34,8 @@ import sys  # noqa: E402
 sys.path.insert(0, str(ROOT / "tests"))
 import slider_units  # noqa: E402 (tests/slider_units.py: the sliders' units as their labels state them)
 
-BUILD = ROOT / "_build" / "html"
+# BOOK_HTML: another built book (a copy with freshly rendered explorers, say); by default the one of make book
+BUILD = Path(os.environ.get("BOOK_HTML", ROOT / "_build" / "html"))
 CHROMIUM = os.environ.get("CHROMIUM", "/usr/bin/chromium")
 CHROMEDRIVER = os.environ.get("CHROMEDRIVER", "/usr/bin/chromedriver")
 WIDTH = 1280
@@ -352,7 +353,7 @@ def _move_every_control(driver, explorer, names):
     host = driver.find_element("id", f"explorer-{explorer}")
     driver.execute_script("arguments[0].scrollIntoView({block: 'start'});", host)
     handles = driver.execute_script(_FIND, host, ".noUi-handle")
-    sliders = [n for n in names if n != "load"]
+    sliders = [n for n in names if n not in ("load", "kinematics")]
     assert len(handles) == len(sliders), f"{explorer}: {len(handles)} slider handles for {sliders}"
     picture = _drawing(driver, host)  # the default view, which every slider starts from and returns to
     assert picture, f"{explorer}: no canvas drawn"
@@ -497,3 +498,103 @@ def test_physical_explorer(browser, site):
         "  if (!doc.get_model_by_name('physical-ready')) continue;"
         "  for (const [k, v] of Object.entries(values)) doc.get_model_by_name(k).value = v; }", defaults)
     _move_every_control(browser, "physical", list(spec))
+
+
+_SET = """
+const [explorer, name, value] = arguments;
+for (const doc of Bokeh.documents) {
+  if (doc.get_model_by_name(explorer + "-ready") === null) continue;
+  const model = doc.get_model_by_name(name);
+  if ("active" in model) model.active = value; else model.value = value;
+}
+"""
+
+
+def _severe(driver):
+    return [e["message"] for e in driver.get_log("browser") if e["level"] == "SEVERE"]
+
+
+@pytest.mark.parametrize("explorer, page", [("zero-order", "book/zero-order.html"),
+                                            ("first-order", "book/first-order.html"),
+                                            ("physical", "book/formulation.html")])
+def test_every_control_to_both_ends(browser, site, explorer, page):
+    """Every slider to its start and its end (each from the default view), and every radio button: no console
+    error, and the explorer still says something."""
+    console, _ = _open(browser, urljoin(site, page))
+    _ready(browser, explorer)
+    assert not [e["message"] for e in console if e["level"] == "SEVERE"]
+    from cartilage.site.explorers import SLIDERS
+
+    defaults = {k: v[0] for k, v in SLIDERS[explorer].items()}
+    names = [n for n in defaults if n != "load"]
+    for name in names:
+        for end in ("start", "end"):
+            browser.execute_script(_SET, explorer, name, _model(browser, explorer, name, end))
+            _frames(browser, 2)
+            assert _model(browser, explorer, "text", "text"), (name, end)
+            assert not _severe(browser), (explorer, name, end)
+        browser.execute_script(_SET, explorer, name, defaults[name])
+    for name in ("load", "kinematics"):
+        labels = _model(browser, explorer, name, "labels")
+        for n in range(len(labels or [])):
+            browser.execute_script(_SET, explorer, name, n)
+            _frames(browser, 2)
+            assert not _severe(browser), (explorer, name, labels[n])
+            if name == "kinematics":
+                assert f"reading \u201c{labels[n]}\u201d" in _model(browser, explorer, "text", "text")
+
+
+def test_zero_order_ramp_to_no_contact_and_back(browser, site):
+    """Issue 19: the ramp, t to 0 (no contact yet), then up again: no console error ("Out of bounds: 0 <= 0 < 0",
+    from a patches source that became empty), the readout shows the contact again and the plots keep their axes."""
+    _open(browser, urljoin(site, "book/zero-order.html"))
+    _ready(browser, "zero-order")
+    host = browser.find_element("id", "explorer-zero-order")
+    browser.execute_script(_SET, "zero-order", "load", 1)
+    browser.execute_script(_SET, "zero-order", "t", 0.0)
+    _frames(browser, 3)
+    assert "no contact" in _model(browser, "zero-order", "text", "text")
+    at_zero = _drawing(browser, host)
+    browser.execute_script(_SET, "zero-order", "t", 3.0)
+    assert _changed(browser, host, at_zero)
+    text = _model(browser, "zero-order", "text", "text")
+    assert "Contact ellipse" in text and "no contact" not in text, text
+    assert not _severe(browser)
+    axes = browser.execute_script(_FIND, host, ".bk-Canvas")
+    assert axes, "the plots lost their canvases"
+    frame = _model(browser, "zero-order", "zero-order-frame", "data")
+    assert max(frame["x"]) > 0 and max(frame["y"]) > 0
+
+
+#: time to interactive of each explorer page, ms from navigation start to the explorer's first drawn frame
+#: (window.__explorerDrawn, set by StaticExplorer's loader): the issue's target, and the bound asserted here (about
+#: 2.5 times the slowest of the times measured on the development machine, headless Chromium on 2 cores)
+TARGET_MS, BOUND_MS = 1000, 9000
+
+
+@pytest.mark.parametrize("explorer, page", [("zero-order", "book/zero-order.html"),
+                                            ("first-order", "book/first-order.html"),
+                                            ("physical", "book/formulation.html")])
+def test_time_to_interactive(browser, site, explorer, page, record_property):
+    """From navigation start to the first frame drawn after the explorer's first callback, and the loader's stages
+    (parse of the embedded JSON, embed_item, first callback), printed (``-s``) and in the test report."""
+    times = []
+    for _ in range(3):
+        browser.get(urljoin(site, page))
+        for _ in range(400):
+            drawn = browser.execute_script("return window.__explorerDrawn || null")
+            if drawn:
+                break
+            time.sleep(0.025)
+        assert drawn, f"{page}: the explorer never drew (window.__explorerDrawn unset)"
+        marks = browser.execute_script("return window.__explorerMarks")[f"explorer-{explorer}"]
+        times.append((drawn, marks))
+    drawn, marks = sorted(times, key=lambda m: m[0])[1]  # the median of three loads
+    stages = (f"start {marks['start']:.0f}, JSON parsed {marks['parsed']:.0f}, embedded {marks['embedded']:.0f}, "
+              f"first callback done {marks['ready']:.0f}, drawn {marks['drawn']:.0f} ms")
+    line = (f"time to interactive of {page}: {drawn:.0f} ms (median of 3; target {TARGET_MS} ms, bound {BOUND_MS} "
+            f"ms; all: {[round(t[0]) for t in times]}); {stages}")
+    print(line)
+    record_property("time_to_interactive_ms", round(drawn))
+    record_property("time_to_interactive", line)
+    assert drawn < BOUND_MS, line
