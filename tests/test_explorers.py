@@ -302,7 +302,8 @@ def test_physical_javascript_is_the_sympy_formulas():
 
 
 def test_explorer_data_budget(stored, zero_tables):
-    """The issue's budget: at most 5 MB of precomputed data an explorer (measured 0.21, 2.67 and 0.02 MB: the first order with its differences from zero order)."""
+    """The issue's budget: at most 5 MB of precomputed data an explorer (measured 0.21, 2.67 and 0.02 MB; the first
+    order's with its differences from zero order)."""
     sizes = {name: build().size for name, build in (("zero-order", lambda: explorers.zero_order_static(zero_tables)),
                                                      ("first-order", lambda: explorers.first_order_static(stored)),
                                                      ("physical", explorers.physical_static))}
