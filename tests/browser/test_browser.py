@@ -598,3 +598,52 @@ def test_time_to_interactive(browser, site, explorer, page, record_property):
     record_property("time_to_interactive_ms", round(drawn))
     record_property("time_to_interactive", line)
     assert drawn < BOUND_MS, line
+
+
+_PLOTS = """
+// every Bokeh plot of the page: its width, its title's width in its font, and the width the title may take
+const ctx = document.createElement("canvas").getContext("2d"), out = [];
+for (const view of Bokeh.index.query(v => v.model.title !== undefined && v.frame !== undefined)) {
+  const title = view.model.title;
+  ctx.font = `${title.text_font_style} ${title.text_font_size} ${title.text_font}`;
+  out.push({title: title.text, width: view.bbox.width, text: ctx.measureText(title.text).width,
+            room: view.frame.bbox.width});
+}
+return out;
+"""
+
+
+@pytest.mark.parametrize("explorer, page", [("zero-order", "book/zero-order.html"),
+                                            ("first-order", "book/first-order.html"),
+                                            ("physical", "book/formulation.html")])
+def test_explorer_on_a_phone(browser, site, explorer, page):
+    """At a phone's 412 px the plots of an explorer wrap one under the other rather than shrink: each keeps at least
+    its minimum width (MIN_PLOT_PX, where the ticks of both axes have room), and each title fits above its plot."""
+    from cartilage.site.explorers.static import MIN_PLOT_PX
+
+    browser.execute_cdp_cmd("Emulation.setDeviceMetricsOverride",
+                            {"width": PHONE, "height": 900, "deviceScaleFactor": 1, "mobile": True})
+    try:
+        _open(browser, urljoin(site, page))
+        _ready(browser, explorer)
+        _frames(browser, 3)
+        plots = browser.execute_script(_PLOTS)
+    finally:
+        browser.execute_cdp_cmd("Emulation.clearDeviceMetricsOverride", {})
+    assert plots, f"{page}: no plot found"
+    narrow = [p for p in plots if p["width"] < MIN_PLOT_PX - 1]
+    assert not narrow, f"{page} at {PHONE} px: plots narrower than {MIN_PLOT_PX} px: {narrow}"
+    clipped = [p for p in plots if p["text"] > p["room"]]
+    assert not clipped, f"{page} at {PHONE} px: titles wider than their plots: {clipped}"
+
+
+def test_figures_are_shown_at_the_width_their_text_was_sized_for(browser, site):
+    """A chapter's figure is shown COLUMN_PX wide at 1280 px (or at its own width if narrower): the width for which
+    cartilage.site.figures sizes the figures' text to 10 px or more (tests/test_gallery.py)."""
+    from cartilage.site.figures import COLUMN_PX
+
+    _open(browser, urljoin(site, "book/first-order.html"))
+    shown = browser.execute_script(
+        "return [...document.querySelectorAll('article .cell_output img')].map(i => [i.naturalWidth, i.clientWidth]);")
+    assert shown
+    assert all(abs(width - min(natural, COLUMN_PX)) <= 1 for natural, width in shown), (COLUMN_PX, shown)

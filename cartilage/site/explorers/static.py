@@ -102,11 +102,24 @@ def _widgets(name, keys=None):
     return out
 
 
+#: the narrowest a plot of an explorer gets (CSS pixels): two side by side need 2 x 300 px and more; on a narrower
+#: screen (a phone) they wrap, one under the other, so that no title is clipped and no tick labels overlap
+MIN_PLOT_PX = 300
+#: a row of an explorer's layout wraps its items when they do not fit side by side (Bokeh lays rows out as CSS flex)
+_WRAP = [":host { flex-wrap: wrap; }"]
+
+
+def _row(items):
+    from bokeh.layouts import row
+
+    return row(items, sizing_mode="stretch_width", stylesheets=_WRAP)
+
+
 def _figure(title, x_label, y_label, **kwargs):
     from bokeh.plotting import figure
 
     fig = figure(title=title, x_axis_label=x_label, y_axis_label=y_label, height=330, sizing_mode="stretch_width",
-                 tools="pan,wheel_zoom,box_zoom,reset,save", toolbar_location="above", **kwargs)
+                 min_width=MIN_PLOT_PX, tools="pan,wheel_zoom,box_zoom,reset,save", toolbar_location="above", **kwargs)
     fig.toolbar.autohide = True
     fig.title.text_font_size = "12pt"
     return fig
@@ -116,22 +129,25 @@ def _assemble(name, controls, plots, div, code, args, beside=False):
     """Lay out sliders, plots and text (under the plots, or ``beside`` them); run ``code`` on every change and once
     when the page is ready."""
     from bokeh.document import Document
-    from bokeh.layouts import column, row
+    from bokeh.layouts import column
     from bokeh.models import CustomJS, Div
 
     callback = CustomJS(args=args | {"controls": controls}, code=_js('prelude') + code)
     for widget in controls.values():
         widget.js_on_change("active" if hasattr(widget, "active") else "value", callback)
     widgets = list(controls.values())
-    rows = [row(widgets[n:n + 2], sizing_mode="stretch_width") for n in range(0, len(widgets), 2)]
+    for widget in widgets:
+        widget.min_width = 200  # two sliders a row on a wide screen, one on a phone
+    rows = [_row(widgets[n:n + 2]) for n in range(0, len(widgets), 2)]
     # the loader sets this hidden Div's text once the explorer is on the page: the first drawing is the browser's
     ready = Div(text="", visible=False, name=f"{name}-ready")
     ready.js_on_change("text", callback)
     if beside:
-        body = [row([*plots, div], sizing_mode="stretch_width")]
+        div.min_width = MIN_PLOT_PX
+        body = [_row([*plots, div])]
     else:  # plots: one row, or a list of rows
         rows_of_plots = plots if isinstance(plots[0], list) else [plots]
-        body = [*(row(p, sizing_mode="stretch_width") for p in rows_of_plots), div]
+        body = [*(_row(p) for p in rows_of_plots), div]
     layout = column(*rows, *body, ready, sizing_mode="stretch_width", name=name)
     Document().add_root(layout)
     return StaticExplorer(name, layout)
@@ -180,7 +196,7 @@ def zero_order_static(tables=None) -> StaticExplorer:
     bmax = float(T["length"][i] * T["b1"][c, ell].max())
     half = (1.1 * bmax, 1.1 * bmax / view["beta"])
     frame = ColumnDataSource({"x": [-half[0], half[0]], "y": [-half[1], half[1]]}, name="zero-order-frame")
-    left = _figure("pressure P⁽⁰⁾(x, t) in the contact zone", "x₁", "x₂", match_aspect=True)
+    left = _figure("pressure P⁽⁰⁾(x, t)", "x₁", "x₂", match_aspect=True)
     box = left.scatter("x", "y", source=frame, alpha=0, size=1)
     left.x_range.renderers = left.y_range.renderers = [box]
     left.patches("xs", "ys", source=image, fill_color="color", line_color=None)
@@ -274,10 +290,10 @@ def first_order_static(tables=None) -> StaticExplorer:
     _legend_below(right)
     # the change from zero order, magnified; y ranges fixed over eps and t for this e1, e2 (set by the callback from
     # the tables' extremes), so that eps = 0.15 and -0.15 show changes of opposite sign on one scale
-    dr = _figure("zone radius: first order against zero order", "polar angle θ (degrees) from x₁",
+    dr = _figure("zone radius, first over zero order", "polar angle θ (degrees) from x₁",
                  "r(θ)/r⁽⁰⁾(θ) − 1 (%)", x_range=Range1d(0.0, 90.0), y_range=Range1d(-1.0, 1.0))
     dr.line("angle", "change", source=radius, color="#1f77b4", line_width=2)
-    dp = _figure("pressure: first order minus zero order", "coordinate", "(P − P⁽⁰⁾)/P⁽⁰⁾(0, t) (%)",
+    dp = _figure("pressure, first minus zero order", "coordinate", "(P − P⁽⁰⁾)/P⁽⁰⁾(0, t) (%)",
                  y_range=Range1d(-1.0, 1.0))
     dp.line("x", "d1", source=dprof, color="#1f77b4", line_width=2, legend_label="along x₁")
     dp.line("x", "d2", source=dprof, color="#ff7f0e", line_width=2, legend_label="along x₂")
