@@ -45,6 +45,11 @@ def test_every_displayed_equation_has_the_papers_number_or_a_name():
     assert tags["closure"] == "closure" and not re.fullmatch(r"\d+", tags["gap"])
     with pytest.raises(KeyError, match="neither an equation of the paper nor named"):
         paper_numbers.equation_tag("no-such-equation", numbers)
+    # by the ids Sphinx gives the equations (lower case, hyphens), as the build looks them up
+    by_id = paper_numbers.tags_by_id(numbers)
+    assert by_id["equation-eq-eqfp-new2"] == numbers["EqFP_new2"]
+    assert by_id["equation-eq-a-kl-int-fin"] == tags["A_kl_int_fin"]
+    assert all(by_id[f"equation-{paper_numbers.nodes.make_id('eq-' + label)}"] == tag for label, tag in tags.items())
 
 
 def test_no_test_names_in_the_chapters_prose():

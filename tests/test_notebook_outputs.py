@@ -130,3 +130,13 @@ def test_no_output_a_reader_sees_is_a_repr_a_wide_line_or_a_text_table(notebook)
     found = [f"cell {i}: {p}" for i, cell in enumerate(cells) if cell["cell_type"] == "code"
              for kind, text in _shown(cell) for p in layout_problems(kind, text)]
     assert not found, "\n".join(found)
+
+
+def test_labels_in_computed_html_carry_the_printed_number():
+    """report.label: a label of the paper in a computed table, with its printed number (EqFP_new is (2.14) in the
+    LaTeX source), as the book's extension writes it in prose; a name that is no label is refused."""
+    from cartilage.site import report
+
+    assert report.label("EqFP_new") == '<code>EqFP_new</code><span class="paper-number">\u00a0(2.14)</span>'
+    with pytest.raises(KeyError, match="not a label of the paper"):
+        report.label("EqFP_old")

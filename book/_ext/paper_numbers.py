@@ -68,18 +68,30 @@ def equation_tag(label: str, numbers: dict) -> str:
                    "(book/_ext/paper_numbers.py)")
 
 
+def tags_by_id(numbers: dict) -> dict:
+    """:func:`equation_tag` by the id docutils gives an equation labelled ``eq-<label>`` (lower case, hyphens:
+    ``eq-EqFP_new2`` is ``equation-eq-eqfp-new2``), for every label of the paper and every name of :data:`NAMES`."""
+    labels = {_plain(label) for label in numbers} | set(NAMES)
+    return {f"equation-{nodes.make_id('eq-' + label)}": equation_tag(label, numbers) for label in labels}
+
+
 def _tags(app, env) -> None:
+    # after Sphinx has numbered the equations (env-get-updated) and before any page or reference is written
+    from sphinx.errors import ExtensionError
+
     from cartilage.site import paper
 
-    numbers = paper.equation_numbers()
-    for figures in env.toc_fignumbers.values():
+    tags = tags_by_id(paper.equation_numbers())
+    for docname, figures in env.toc_fignumbers.items():
         equations = figures.get("displaymath", {})
         for node_id in equations:
-            if node_id.startswith("equation-eq-"):
-                equations[node_id] = (equation_tag(node_id[len("equation-eq-"):], numbers),)
+            if node_id not in tags:
+                raise ExtensionError(f"{docname}: the equation {node_id} is neither an equation of the paper nor named "
+                                     "in NAMES (book/_ext/paper_numbers.py)")
+            equations[node_id] = (tags[node_id],)
 
 
 def setup(app):
     app.connect("doctree-resolved", _number)
-    app.connect("env-updated", _tags)
+    app.connect("env-check-consistency", _tags)
     return {"parallel_read_safe": True, "parallel_write_safe": True}

@@ -13,7 +13,7 @@ import re
 
 import numpy as np
 
-__all__ = ["below", "significant", "table_html", "show_table", "parameters"]
+__all__ = ["below", "significant", "table_html", "show_table", "parameters", "label"]
 
 
 def below(values, limit: float, what: str = "the value") -> str:
@@ -61,3 +61,14 @@ def parameters(model) -> str:
     """A dimensionless case in words, as the chapters state it: "e₁ = 0.6, e₂ = 0.8, μ = 2, χ = 1, ε = 0"."""
     names = (("e1", "e₁"), ("e2", "e₂"), ("mu", "μ"), ("chi", "χ"), ("eps", "ε"))
     return ", ".join(f"{symbol} = {getattr(model, name):g}" for name, symbol in names)
+
+
+def label(name: str) -> str:
+    """The paper's label ``name`` as the book cites it in HTML that the chapters compute (a table's cell or title):
+    in code type, followed by the number the printed paper shows, as ``book/_ext/paper_numbers.py`` does in prose."""
+    from .paper import equation_numbers
+
+    number = equation_numbers().get(name)
+    if number is None:
+        raise KeyError(f"label: {name!r} is not a label of the paper")
+    return f'<code>{name}</code><span class="paper-number">\u00a0({number})</span>'
