@@ -42,11 +42,13 @@ book: $(STAMP)
 
 ## book-student: the book for a class, without the Solution and Answer dropdowns (in the pages and the downloadable
 ## notebooks), into _build/student/_build/html; the configuration is _config.yml with hide_solutions: true
+## (the switched configuration is written beside _config.yml, whose relative paths it keeps, and removed after)
+STUDENT_CONFIG := _config.student.yml
 book-student: $(STAMP)
-	mkdir -p _build/student
-	sed 's/^    hide_solutions: false$$/    hide_solutions: true/' _config.yml > _build/student/_config.yml
-	grep -q '^    hide_solutions: true$$' _build/student/_config.yml
-	$(BIN)/jupyter-book build . --config _build/student/_config.yml --path-output _build/student --keep-going
+	sed 's/^    hide_solutions: false$$/    hide_solutions: true/' _config.yml > $(STUDENT_CONFIG)
+	grep -q '^    hide_solutions: true$$' $(STUDENT_CONFIG) || { rm -f $(STUDENT_CONFIG); exit 1; }
+	$(BIN)/jupyter-book build . --config $(STUDENT_CONFIG) --path-output _build/student --keep-going; \
+	  status=$$?; rm -f $(STUDENT_CONFIG); exit $$status
 	@echo "Open _build/student/_build/html/index.html"
 
 ## test: library tests, nbval on every chapter, the warning-free book build, the built book in a browser, ruff

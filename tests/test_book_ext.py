@@ -86,6 +86,7 @@ def test_students_notebooks_keep_no_answer():
     stripped = exercises.strip_notebook(notebook)
     text = json.dumps(stripped)
     assert ":::{admonition} Solution" not in text and ":::{admonition} Answer" not in text
+    assert "run-yourself" not in text and "cartilage-source.zip" not in text
     assert not any(exercises.TAG in c["metadata"].get("tags", []) for c in stripped["cells"])
     # everything else is kept: every exercise, every other cell
     assert text.count(":::{admonition} Exercise") == json.dumps(notebook).count(":::{admonition} Exercise") == 4
@@ -108,3 +109,4 @@ def test_cite_block_is_the_citation_file():
     html = citation.footer(cff, archive=True)
     assert 'href="https://arxiv.org/abs/1503.06206"' in html and "{archive}" in html and "make lab" in html
     assert "{archive}" not in citation.footer(cff, archive=False)
+    assert "students' edition" in citation.footer(cff, archive=False, students=True)

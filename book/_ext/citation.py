@@ -32,8 +32,9 @@ def citations(cff: dict) -> list[str]:
     return [own, cited]
 
 
-def footer(cff: dict, archive: bool) -> str:
-    """The footer's HTML: how to cite the compendium and the paper, and where the source is."""
+def footer(cff: dict, archive: bool, students: bool = False) -> str:
+    """The footer's HTML: how to cite the compendium and the paper, and where the source is (in the students'
+    build: that the teacher has it, since it holds the answers)."""
     own, paper = (html.escape(c) for c in citations(cff))
     arxiv = next((i["value"].split(":", 1)[1] for i in cff["preferred-citation"].get("identifiers", [])
                   if i["value"].startswith("arXiv:")), None)
@@ -43,6 +44,8 @@ def footer(cff: dict, archive: bool) -> str:
         source = ('<a class="source-link" href="{archive}">Download the source</a> (the library '
                   "<code>cartilage</code>, the chapters as notebooks, the data and the tests); in it, <code>make book"
                   "</code> builds this book and <code>make lab</code> opens the chapters in JupyterLab.")
+    elif students:
+        source = "This is the students' edition, without the answers; the source, with them, is your teacher's."
     else:
         source = "The source is the repository this book was built from."
     return (f'<div class="cite-this"><p><b>Cite this compendium</b> ({html.escape(cff["message"])})</p>'
@@ -65,8 +68,10 @@ def _inited(app) -> None:
     import yaml
 
     cff = yaml.safe_load((ROOT / "CITATION.cff").read_text(encoding="utf-8"))
-    made = app.builder.format == "html" and archive(app.outdir)
-    app.config.html_context["cite_footer"] = footer(cff, made)
+    # the students' build (hide_solutions, book/_ext/exercises.py) offers no source: it holds the answers
+    students = getattr(app.config, "hide_solutions", False)
+    made = app.builder.format == "html" and not students and archive(app.outdir)
+    app.config.html_context["cite_footer"] = footer(cff, made, students)
 
 
 def _page(app, pagename, templatename, context, doctree) -> None:

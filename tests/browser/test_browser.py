@@ -567,9 +567,11 @@ def test_zero_order_ramp_to_no_contact_and_back(browser, site):
 
 
 #: time to interactive of each explorer page, ms from navigation start to the explorer's first drawn frame
-#: (window.__explorerDrawn, set by StaticExplorer's loader): the issue's target, and the bound asserted here (about
-#: 2.5 times the slowest of the times measured on the development machine, headless Chromium on 2 cores)
-TARGET_MS, BOUND_MS = 1000, 9000
+#: (window.__explorerDrawn, set by StaticExplorer's loader): the issue's target, and the bound asserted here. Measured
+#: on the development machine (headless Chromium, 2 cores, a finite-element run beside it): medians 0.91-1.11 s,
+#: slowest single load 1.39 s (2.2-3.8 s before MathJax typeset lazily and embedding stopped waiting for the page);
+#: the bound is about three times the slowest
+TARGET_MS, BOUND_MS = 1000, 4000
 
 
 @pytest.mark.parametrize("explorer, page", [("zero-order", "book/zero-order.html"),
