@@ -82,7 +82,9 @@ test-book: $(STAMP)
 
 ## test-browser: the built book in headless Chromium, two browsers in parallel (skips without chromium unless REQUIRE_BROWSER=1)
 test-browser: $(STAMP)
+	@rm -f _build/time-to-interactive.txt
 	$(BIN)/python -m pytest -m browser -o addopts="" -p no:cacheprovider -n 2 tests/browser
+	@if [ -f _build/time-to-interactive.txt ]; then cat _build/time-to-interactive.txt; fi
 
 ## test-random: the property tests with fresh random examples (hypothesis profile "random"), SEEDS seeds
 SEEDS ?= 1 2 3 4 5 6 7 8
