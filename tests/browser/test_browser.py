@@ -599,6 +599,7 @@ def test_time_to_interactive(browser, site, explorer, page, record_property):
             f"all: {[round(t[0]) for t in times]}); {stages}")
     print(line)
     # make test-browser prints the file after the run (xdist keeps the workers' stdout)
+    (ROOT / "_build").mkdir(exist_ok=True)
     with (ROOT / "_build" / "time-to-interactive.txt").open("a", encoding="utf-8") as out:
         out.write(line + "\n")
     record_property("time_to_interactive_ms", round(drawn))
