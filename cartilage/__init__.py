@@ -39,7 +39,10 @@ Studies (:mod:`cartilage.studies`), each computing what its chapter cites and ow
 * :mod:`cartilage.studies.first_order_range` -- where the first order holds, in eps;
 * :mod:`cartilage.studies.thin_layer` -- the thin-layer model against three-dimensional elasticity;
 * :mod:`cartilage.studies.finite_strain` -- the tangential term against a finite-strain finite-element peer
-  (its ``solver`` needs NGSolve, ``requirements-fe.txt``).
+  (its ``solver`` needs NGSolve, ``requirements-fe.txt``);
+* :mod:`cartilage.studies.biphasic` -- the time dependence against a linear biphasic finite-element peer: its
+  ``exact`` confined-compression series, its ``solver`` (NGSolve), validated on confined compression; the contact
+  case is not yet mesh-converged (work in progress, issue 20).
 
 The book's machinery (:mod:`cartilage.site`): :mod:`~cartilage.site.report` and :mod:`~cartilage.site.paper`
 (numbers as printed, the paper's equation numbers), :mod:`~cartilage.site.sliders` (the explorers' one table),

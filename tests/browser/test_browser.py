@@ -625,23 +625,27 @@ return out;
                                             ("physical", "book/formulation.html")])
 def test_explorer_on_a_phone(browser, site, explorer, page):
     """At a phone's 412 px the plots of an explorer wrap one under the other rather than shrink: each keeps at least
-    its minimum width (MIN_PLOT_PX, where the ticks of both axes have room), and each title fits above its plot."""
+    its minimum width (MIN_PLOT_PX, where the ticks of both axes have room), and each title fits above its plot,
+    there and at 1280 px (where two plots share a row)."""
     from cartilage.site.explorers.static import MIN_PLOT_PX
 
-    browser.execute_cdp_cmd("Emulation.setDeviceMetricsOverride",
-                            {"width": PHONE, "height": 900, "deviceScaleFactor": 1, "mobile": True})
-    try:
-        _open(browser, urljoin(site, page))
-        _ready(browser, explorer)
-        _frames(browser, 3)
-        plots = browser.execute_script(_PLOTS)
-    finally:
-        browser.execute_cdp_cmd("Emulation.clearDeviceMetricsOverride", {})
-    assert plots, f"{page}: no plot found"
-    narrow = [p for p in plots if p["width"] < MIN_PLOT_PX - 1]
+    found = {}
+    for width in (PHONE, WIDTH):
+        if width == PHONE:
+            browser.execute_cdp_cmd("Emulation.setDeviceMetricsOverride",
+                                    {"width": PHONE, "height": 900, "deviceScaleFactor": 1, "mobile": True})
+        try:
+            _open(browser, urljoin(site, page))
+            _ready(browser, explorer)
+            _frames(browser, 3)
+            found[width] = browser.execute_script(_PLOTS)
+        finally:
+            browser.execute_cdp_cmd("Emulation.clearDeviceMetricsOverride", {})
+    assert found[PHONE] and found[WIDTH], f"{page}: no plot found"
+    narrow = [p for p in found[PHONE] if p["width"] < MIN_PLOT_PX - 1]
     assert not narrow, f"{page} at {PHONE} px: plots narrower than {MIN_PLOT_PX} px: {narrow}"
-    clipped = [p for p in plots if p["text"] > p["room"]]
-    assert not clipped, f"{page} at {PHONE} px: titles wider than their plots: {clipped}"
+    clipped = [(width, p) for width, plots in found.items() for p in plots if p["text"] > p["room"]]
+    assert not clipped, f"{page}: titles wider than their plots: {clipped}"
 
 
 def test_figures_are_shown_at_the_width_their_text_was_sized_for(browser, site):

@@ -290,10 +290,10 @@ def first_order_static(tables=None) -> StaticExplorer:
     _legend_below(right)
     # the change from zero order, magnified; y ranges fixed over eps and t for this e1, e2 (set by the callback from
     # the tables' extremes), so that eps = 0.15 and -0.15 show changes of opposite sign on one scale
-    dr = _figure("zone radius, first over zero order", "polar angle θ (degrees) from x₁",
+    dr = _figure("change of the zone radius", "polar angle θ (degrees) from x₁",
                  "r(θ)/r⁽⁰⁾(θ) − 1 (%)", x_range=Range1d(0.0, 90.0), y_range=Range1d(-1.0, 1.0))
     dr.line("angle", "change", source=radius, color="#1f77b4", line_width=2)
-    dp = _figure("pressure, first minus zero order", "coordinate", "(P − P⁽⁰⁾)/P⁽⁰⁾(0, t) (%)",
+    dp = _figure("change of the pressure", "coordinate", "(P − P⁽⁰⁾)/P⁽⁰⁾(0, t) (%)",
                  y_range=Range1d(-1.0, 1.0))
     dp.line("x", "d1", source=dprof, color="#1f77b4", line_width=2, legend_label="along x₁")
     dp.line("x", "d2", source=dprof, color="#ff7f0e", line_width=2, legend_label="along x₂")
