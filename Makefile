@@ -45,6 +45,7 @@ book: $(STAMP)
 ## (the switched configuration is written beside _config.yml, whose relative paths it keeps, and removed after)
 STUDENT_CONFIG := _config.student.yml
 book-student: $(STAMP)
+	rm -rf _build/student  # a fresh build: nothing of an earlier one (an archive, a page with answers) is kept
 	sed 's/^    hide_solutions: false$$/    hide_solutions: true/' _config.yml > $(STUDENT_CONFIG)
 	grep -q '^    hide_solutions: true$$' $(STUDENT_CONFIG) || { rm -f $(STUDENT_CONFIG); exit 1; }
 	$(BIN)/jupyter-book build . --config $(STUDENT_CONFIG) --path-output _build/student --keep-going; \
