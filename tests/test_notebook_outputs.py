@@ -86,7 +86,7 @@ TEXT_COLUMNS = 77
 #: what a Python repr looks like in an output: a constructor call with keywords, a dict or list literal of the code
 _REPR = re.compile(r"\b[A-Z]\w*\((?:\w+=)|\{'\w+': |\[\{|^<\w[\w.]* object at 0x|\bnp\.float64\(|array\(\[", re.M)
 #: a table printed as text: three or more lines that split into columns at " | "
-_TEXT_TABLE = re.compile(r"(?:^.*\S \| \S.*\n){3,}", re.M)
+_TEXT_TABLE = re.compile(r"(?:^.*\S\s+\|\s+\S.*\n){3,}", re.M)
 
 
 def _shown(cell):
