@@ -201,11 +201,14 @@ def _physical_reference(values):
     return joint, res, presets.groups(joint, load)
 
 
-def _random_settings(n):
+def _random_settings(n, rng=None):
+    """n random settings of the physical sliders, from ``rng`` (a test that must see the same settings whatever
+    ran before it in its process, as under pytest-xdist, passes its own seeded generator)."""
+    rng = RNG if rng is None else rng
     spec = explorers.SLIDERS["physical"]
     for _ in range(n):
-        values = {k: float(RNG.uniform(low, high)) for k, (_, low, high, _, _) in spec.items()}
-        values["t"] = float(RNG.uniform(1.0, spec["t"][2]))
+        values = {k: float(rng.uniform(low, high)) for k, (_, low, high, _, _) in spec.items()}
+        values["t"] = float(rng.uniform(1.0, spec["t"][2]))
         yield values
 
 
@@ -343,9 +346,9 @@ def _run_physical_js(settings, kinematics="none"):
 @pytest.mark.parametrize("kinematics", physical.KINEMATICS)
 def test_physical_explorer_shows_each_tangential_reading(kinematics):
     """The tangential weight the physical explorer shows for each reading is physical.Joint.eps_hat's (1e-10
-    relative), with its sign in words, at 6 random slider settings."""
+    relative), with its sign in words, at 12 random slider settings (seeded here: the same ones whatever ran before)."""
     shown = 0
-    for values in _random_settings(6):
+    for values in _random_settings(12, np.random.default_rng(20261217)):
         try:
             joint, _, _ = _physical_reference(values)
         except ValueError:
@@ -357,7 +360,9 @@ def test_physical_explorer_shows_each_tangential_reading(kinematics):
             assert "not of the paper's form in this reading" in js["text"]
             continue
         w = joint.eps_hat(values["F"], kinematics)
-        assert f"ε̂ = {w:.3f} (" in js["text"].replace("-0.000", "0.000"), (values, js["text"])
+        # a weight that rounds to zero prints "-0.000" on either side when it is negative
+        shown_text = js["text"].replace("-0.000", "0.000")
+        assert f"ε̂ = {w:.3f} (".replace("-0.000", "0.000") in shown_text, (values, js["text"])
         words = "zero: no tangential term" if w == 0 else ("positive" if w > 0 else "negative")
         assert words in js["text"]
         if kinematics == "consistent":
