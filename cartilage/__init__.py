@@ -41,8 +41,9 @@ Studies (:mod:`cartilage.studies`), each computing what its chapter cites and ow
 * :mod:`cartilage.studies.finite_strain` -- the tangential term against a finite-strain finite-element peer
   (its ``solver`` needs NGSolve, ``requirements-fe.txt``);
 * :mod:`cartilage.studies.biphasic` -- the time dependence against a linear biphasic finite-element peer: its
-  ``exact`` confined-compression series, its ``solver`` (NGSolve), validated on confined compression; the contact
-  case is not yet mesh-converged (work in progress, issue 20).
+  ``exact`` confined-compression series, its ``solver`` (NGSolve), validated on confined compression; in contact,
+  with the top sealed as the thin-layer model assumes, it creeps at the library's rate, not the printed one, and
+  with a free-draining top faster (no chapter yet: issue 20).
 
 The book's machinery (:mod:`cartilage.site`): :mod:`~cartilage.site.report` and :mod:`~cartilage.site.paper`
 (numbers as printed, the paper's equation numbers), :mod:`~cartilage.site.sliders` (the explorers' one table),

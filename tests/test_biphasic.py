@@ -149,3 +149,39 @@ def test_coarse_creep_recompute_against_the_series():
     e = [np.max(np.abs(confined("creep", T, nz=32, steps=n, scheme="be", first=1e-6)["fe"] - exact.creep(T)))
          for n in (60, 120)]
     assert e[0] / e[1] == pytest.approx(2.0, rel=0.3)
+
+
+def _history(top, h_over_a):
+    rows = [r for r in CONTACT if r["top"] == top and r["h_over_a"] == h_over_a]
+    return np.array([r["delta_fe"] for r in rows]) / rows[0]["delta_fe"], np.array([r["t_over_Tc"] for r in rows])
+
+
+@pytest.mark.skipif(not CONTACT, reason="book/data/biphasic-contact.csv not computed")
+def test_sealed_top_creeps_at_the_librarys_rate_not_the_printed_one():
+    """With the top sealed (the thin-layer model's own condition: no fluid leaves the zone), the FE approach follows
+    the library's zero order, (delta/delta0)^3 = 1 + chi t with chi = 3 mu_s k / h^2: within 3 % at h/a = 0.05
+    (ten times the 0.32 % measured) at every stored time up to 3 T_c. The printed rate of two identical layers
+    (twice chi; by symmetry each is one layer against this rigid plane) predicts 1.913 at 3 T_c: 16-17 % above the
+    FE at both h/a."""
+    for h_over_a in bp.H_OVER_A:
+        fe, t = _history("sealed", h_over_a)
+        library, printed = (1 + t) ** (1 / 3), (1 + 2 * t) ** (1 / 3)  # chi t = t / T_c
+        if h_over_a == 0.05:
+            assert np.max(np.abs(fe / library - 1)) < 0.03
+        assert printed[-1] / fe[-1] - 1 > 0.15
+    for rate in CHECKS.get("creep_rates_sealed", []):
+        assert rate["chi_fit"] == pytest.approx(bp.CHI, rel=0.1)  # measured 3.04 and 3.26
+
+
+@pytest.mark.skipif(not CONTACT, reason="book/data/biphasic-contact.csv not computed")
+def test_free_draining_top_creeps_faster_than_the_sealed_one():
+    """The cause of the faster creep: with a free-draining top, fluid leaves through the surface beside the contact
+    edge, which the thin-layer model excludes. At 3 T_c the approach over its undrained value is 26 % larger than
+    with the top sealed (2.00 against 1.59 at h/a = 0.05; 1.85 on an edge refined four times, so more than 10 %
+    whatever the edge's resolution), while the undrained instant is the same run for both."""
+    for h_over_a in bp.H_OVER_A:
+        drained, _ = _history("free-draining", h_over_a)
+        sealed, _ = _history("sealed", h_over_a)
+        assert drained[-1] / sealed[-1] > 1.1
+        rows = [r for r in CONTACT if r["h_over_a"] == h_over_a and r["t_over_Tc"] == 0]
+        assert rows[0]["delta_fe"] == pytest.approx(rows[1]["delta_fe"], rel=1e-9)

@@ -15,6 +15,14 @@ mid-plane, which is then frictionless and impermeable: each layer is one layer a
 impermeable plane. The library's ``chi = m (h1 k1 + h2 k2)`` gives for two identical layers the single layer's rate
 ``3 mu_s k / h^2``; the printed ``sum 3 mu_n k_n / h_n^2`` gives twice that. The FE of one layer measures the rate.
 
+What it found (``tests/test_biphasic.py``). With the top sealed (:data:`SEALED`, the thin-layer model's own
+condition: its zero-order pressure has zero slope at the edge, so no fluid leaves the zone), the FE approach follows
+the library's zero order, (delta/delta0)^3 = 1 + chi t, to 0.3 % at h/a = 0.05 and 2 % at 0.15 up to 3 T_c: the
+library's chi, not the printed sum (which for two identical layers predicts 16-17 % more approach at 3 T_c). With
+the free-draining top of a real joint, fluid also leaves through the surface beside the contact edge, and the layer
+creeps faster (26 % more approach at 3 T_c on the stored mesh, about 16 % on an edge refined four times; not yet
+converged): a limit of the thin-layer model, not of the FE.
+
 Units of the contact runs: h = 1, mu_s = 1, k = 1 (lambda_s = 0, drained Poisson ratio 0, H_A = 2); time in
 h^2 / (mu_s k), so T_c = 1/chi = 1/3. Units of the column runs: h = 1, H_A = 1, k = 1, time in tau = h^2/(H_A k).
 """
@@ -54,6 +62,10 @@ CONTACT = {"nz": 4, "nr": 120, "steps": 24, "first": 1e-4, "strain": 0.02, "pena
 CHECKS = (("nr 30", {"nr": 30}), ("nr 60", {"nr": 60}), ("nr 60, first step 1e-6", {"nr": 60, "first": 1e-6}),
           ("nr 60, penalty x4", {"nr": 60, "penalty": 1200.0}))
 CHI = 3.0  # 3 mu_s k / h^2 in the contact runs' units
+#: the thin-layer model's own condition on the surface: no flux through the top anywhere (its zero-order pressure
+#: has Q'(a) = 0 at the edge, so no fluid leaves the zone), against the free-draining top of the stored runs: the
+#: same runs with the top sealed isolate the drainage through the free surface beside the contact edge
+SEALED = {"drain_top": False}
 
 
 def available() -> str:
@@ -180,7 +192,8 @@ def contact_rows(h_over_a: float, settings=None, progress=None):
         rows.append({"h_over_a": h_over_a, "t_over_Tc": t, "delta_fe": run["delta"][i], "delta_thin": thin["delta"][i],
                      "a_fe": run["a"][i], "a_thin": thin["a"][i], "p0_fe": run["p0"][i], "p0_thin": thin["p0"][i],
                      "force_check": run["force"][i], "nz": s["nz"], "nr": s["nr"], "steps": s["steps"],
-                     "penalty": s["penalty"], "scheme": s["scheme"]})
+                     "penalty": s["penalty"], "scheme": s["scheme"],
+                     "top": "free-draining" if s.get("drain_top", True) else "sealed"})
     hist = run["history"]
     keep = hist["t"] <= 3.0 / CHI + 1e-12
     fit = creep_time(hist["t"][keep], hist["delta"][keep])
@@ -213,6 +226,14 @@ def compute(progress=print):
         rates.append(info)
         progress(f"contact h/a = {hoa}: chi_fit {info['chi_fit']:.4g} ({info['time_s']} s)")
     checks["creep_rates"] = rates
+    sealed = []
+    for hoa in H_OVER_A:
+        r, info = contact_rows(hoa, SEALED)
+        contact.extend(r)
+        info.pop("history")
+        sealed.append(info)
+        progress(f"contact h/a = {hoa}, top sealed: chi_fit {info['chi_fit']:.4g} ({info['time_s']} s)")
+    checks["creep_rates_sealed"] = sealed
     variants = []
     for label, settings in CHECKS:
         r, info = contact_rows(0.15, settings)

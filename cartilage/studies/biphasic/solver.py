@@ -236,7 +236,7 @@ def contact(h_over_a: float, times, R: float | None = None, strain: float = 0.02
             level: int = 1, steps: int = 40, first: float = 1e-4, scheme: str = "be", penalty: float = 300.0,
             outer: float = 3.0, smoothing: float = SMOOTHING, max_switch: int = 6, progress=None,
             nz: int | None = None, nr: int | None = None, drain: str = "quadrature", drain_penalty: float = DRAIN,
-            edge_refine: float = 1.0) -> dict:
+            edge_refine: float = 1.0, drain_top: bool = True) -> dict:
     """One biphasic layer (h = 1, mu_s = 1, k = 1, lambda_s = ``lam``) bonded to a rigid impermeable flat base,
     pressed by a rigid impermeable frictionless paraboloid z = r^2 / (2R) with a step force F at t = 0 (module
     docstring). F and R are chosen so that the thin-layer zero-order contact radius at t = 0+ is ``a0 = 1 /
@@ -315,14 +315,14 @@ def contact(h_over_a: float, times, R: float | None = None, strain: float = 0.02
     for i, t in enumerate(grid):
         dt = 0.0 if i == 0 else t - previous
         dts.Set(sch.prepare(gu, dt))
-        on.Set(0.0 if i == 0 else 1.0)
+        on.Set(0.0 if (i == 0 or not drain_top) else 1.0)  # drain_top=False: the whole top impermeable
         passes, newton = 0, 0
         last.vec.data = gfu.vec
         state = np.asarray(g_last(pts)).ravel() > 0
         node_state = np.asarray(g_last(top_pts)).ravel() > 0
         settled = False
         for passes in range(1, max_switch + 1):  # noqa: B007 (passes is reported)
-            if drain == "node" and i > 0:  # p = 0 at the top's vertices out of contact (Dirichlet)
+            if drain == "node" and i > 0 and drain_top:  # p = 0 at the top's vertices out of contact (Dirichlet)
                 free = BitArray(free0)
                 for dof, closed in zip(top_dofs, node_state, strict=True):
                     if not closed:
