@@ -123,10 +123,10 @@ peer-data: $(STAMP)
 	$(BIN)/python -m pip install --quiet --disable-pip-version-check -r requirements-peers.txt
 	$(BIN)/python -m cartilage data thin-layer
 
-## fe-data: install the optional finite-element peer (requirements-fe.txt, NGSolve) and recompute the finite-strain runs (about an hour)
+## fe-data: install the optional finite-element peer (requirements-fe.txt, NGSolve) and recompute its runs: finite strain (about an hour), the biphasic validation (about 25 min) and the biphasic cases (about an hour)
 fe-data: $(STAMP)
 	$(BIN)/python -m pip install --quiet --disable-pip-version-check -r requirements-fe.txt
-	$(BIN)/python -m cartilage data finite-strain
+	$(BIN)/python -m cartilage data finite-strain biphasic biphasic-cases
 
 ## lab: install JupyterLab (pinned, requirements-lab.txt) into .venv and open the chapters, with the live explorers
 lab: $(STAMP)

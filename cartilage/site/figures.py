@@ -20,12 +20,15 @@ import matplotlib
 import numpy as np
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
+from matplotlib.ticker import NullFormatter
 from scipy.optimize import brentq
 
 from .. import cases, first_order, identities, physical, reference, zero_order
 from ..loads import PiecewiseLinearLoad, StepLoad
 from ..model import ContactModel
-from ..studies import finite_strain, presets, thin_layer, verification
+from ..studies import biphasic, finite_strain, presets, thin_layer, verification
+from ..studies.biphasic import creep as biphasic_creep_runs
+from ..studies.biphasic import exact as biphasic_exact
 from . import sliders
 
 ZERO, FIRST = sliders.defaults("zero-order"), sliders.defaults("first-order")
@@ -53,6 +56,10 @@ __all__ = [
     "problem_schematic",
     "finite_strain_verification",
     "tangential_schematic",
+    "biphasic_validation",
+    "biphasic_creep",
+    "biphasic_profiles",
+    "biphasic_errors",
 ]
 
 #: the width in CSS pixels of a chapter's figure at a 1280-pixel window (the cell output's column; measured by the
@@ -789,4 +796,148 @@ def tangential_schematic(R: float = 2.5, h: float = 0.45, w0: float = 0.22, u0: 
     fig.text(0.5, 0.01, "dashed: the surface before loading; red: after it thinned and slid (not to scale).\n"
              "Above x the surface is lowered by w(x - u) = w - u w' + ...", ha="center", fontsize=10,
              color="dimgrey")
+    return fig
+
+
+_TOPS = {"free-draining": ("-", "C0", "FE, surfaces free-draining"), "sealed": ("--", "C1", "FE, surfaces sealed")}
+
+
+@_styled
+def biphasic_validation(rows=None, checks=None):
+    """The biphasic peer against the exact confined-compression series: the creep of the loaded surface under a step
+    stress and the stress after a ramp displacement, against t / tau (FE markers, series lines), and the largest
+    error over the stored times against the number of time steps (32 elements), log-log, with slopes 1 and 2. From
+    the stored validation."""
+    if rows is None:
+        rows, _, checks = biphasic.load()
+    fig = Figure(figsize=(9.5, 3.7), layout="constrained")
+    axes = fig.subplots(1, 3)
+    ts = np.geomspace(1e-3, 3.0, 200)
+    panels = (("creep", biphasic_exact.creep(ts), "creep, step stress", "$u(t)/u(\\infty)$"),
+              ("relaxation-ramp", biphasic_exact.ramp_relaxation(ts, biphasic.RAMP_TIME),
+               f"relaxation, ramp to {biphasic.RAMP_TIME:g}$\\tau$", "$\\sigma(t)\\,h/(H_A u_0)$"))
+    for ax, (test, series, title, ylabel) in zip(axes[:2], panels, strict=True):
+        sel = [r for r in rows if r["test"] == test]
+        ax.semilogx(ts, series, "-", color="black", lw=1.2, label="exact series")
+        ax.semilogx([r["t_over_tau"] for r in sel], [r["fe"] for r in sel], "o", color="C0", ms=5, label="FE peer")
+        ax.set(xlabel="$t/\\tau$", ylabel=ylabel, title=title)
+    axes[0].legend(loc="upper left")
+    conv = checks["convergence"]
+    for i, (key, label) in enumerate((("creep/bdf2", "creep, BDF2"), ("creep/be", "creep, BE"),
+                                      ("relaxation-ramp/bdf2", "relaxation, BDF2"))):
+        c = conv[key]
+        axes[2].loglog(c["steps"], c["error_vs_steps"], MARKERS[i], ls=LINESTYLES[i], color=f"C{i}", ms=5, label=label)
+    n = np.array([30.0, 240.0])
+    axes[2].loglog(n, 1.0 / n, ":", color="grey", lw=1, label="slope 1, 2")
+    axes[2].loglog(n, 10.0 / n**2, ":", color="grey", lw=1)
+    axes[2].set(xlabel="time steps", ylabel="largest error", title="convergence in time")
+    axes[2].set_xticks(conv["creep/bdf2"]["steps"], [str(n) for n in conv["creep/bdf2"]["steps"]])
+    axes[2].xaxis.set_minor_formatter(NullFormatter())
+    axes[2].legend(loc="lower left")
+    return fig
+
+
+def _thin_curve(rec, t_over_Tc):
+    layer2, ramp = biphasic_creep_runs.CASES[rec["case"]]
+    return biphasic_creep_runs.thin_layer(layer2, rec["h_over_a"], t_over_Tc, ramp)
+
+
+@_styled
+def biphasic_creep(records=None, case="identical"):
+    """One case at both h/a: the approach and the contact radius over the zero order's at the full load's t = 0+,
+    against t / T_c. The FE peer with the surfaces outside the zone free-draining (solid) and sealed (dashed); the
+    zero order with the library's chi (black) and, for a step force, with the printed sum (grey, dotted). From the
+    stored runs."""
+    records = biphasic_creep_runs.load()[1] if records is None else records
+    fig = Figure(figsize=(9.5, 6.4), layout="constrained")
+    axes = fig.subplots(2, 2, sharex=True)
+    ramp = biphasic_creep_runs.CASES[case][1]
+    for j, hoa in enumerate(biphasic_creep_runs.H_OVER_A):
+        runs = [r for r in records["runs"] if r["case"] == case and r["h_over_a"] == hoa]
+        if not runs:
+            axes[0, j].set_visible(False)
+            axes[1, j].set_visible(False)
+            continue
+        Tc = 1.0 / runs[0]["chi_library"]
+        tt = np.linspace(0.0, 3.0, 121)
+        thin = _thin_curve(runs[0], tt)
+        a0 = thin["a0"]
+        d0 = a0**2 / (4.0 * runs[0]["R"])  # the zero order's approach at t = 0+ under the full force
+        for rec in runs:
+            style, colour, label = _TOPS[rec["top"]]
+            t = np.asarray(rec["history"]["t"]) / Tc
+            keep = t <= 3.0 + 1e-9
+            axes[0, j].plot(t[keep], np.asarray(rec["history"]["delta"])[keep] / d0, style, color=colour, label=label)
+            axes[1, j].plot(t[keep], np.asarray(rec["history"]["a"])[keep] / a0, style, color=colour, label=label)
+        axes[0, j].plot(tt, thin["delta"] / d0, "-", color="black", lw=1.2, label="zero order, library $\\chi$")
+        axes[1, j].plot(tt, thin["a"] / a0, "-", color="black", lw=1.2, label="zero order, library $\\chi$")
+        if ramp == 0:
+            printed = biphasic_creep_runs.printed_sum(runs[0], tt)
+            axes[0, j].plot(tt, printed["delta"], ":", color="grey", lw=1.6, label="zero order, printed sum")
+            axes[1, j].plot(tt, printed["a"], ":", color="grey", lw=1.6, label="zero order, printed sum")
+        axes[0, j].set(title=f"$h/a = {hoa:g}$")
+        axes[1, j].set(xlabel="$t/T_c$")
+    axes[0, 0].set(ylabel="approach $\\delta/\\delta_0(0^+)$")
+    axes[1, 0].set(ylabel="contact radius $a/a_0(0^+)$")
+    handles, labels = axes[0, 0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="outside lower center", ncols=2)
+    return fig
+
+
+@_styled
+def biphasic_profiles(records=None, case="identical", h_over_a=0.05, times=(0.0, 1.0, 3.0)):
+    """The contact pressure against r / a0 at a few t / T_c, over the zero order's centre pressure at t = 0+: the FE
+    with the surfaces free-draining (solid) and sealed (dashed), and the zero order (black; ``P_0_fin2``). From the
+    stored runs."""
+    records = biphasic_creep_runs.load()[1] if records is None else records
+    runs = [r for r in records["runs"] if r["case"] == case and r["h_over_a"] == h_over_a]
+    fig = Figure(figsize=(9.5, 3.7), layout="constrained")
+    axes = fig.subplots(1, len(times), sharey=True)
+    layer2, ramp = biphasic_creep_runs.CASES[case]
+    r = np.asarray(runs[0]["r_profile"])
+    thin = biphasic_creep_runs.thin_layer(layer2, h_over_a, times, ramp, r=r)
+    p00 = biphasic_creep_runs.thin_layer(layer2, h_over_a, [0.0])["p0"][0]
+    a0 = thin["a0"]
+    for ax, t, zero in zip(axes, times, thin["profile"], strict=True):
+        for rec in runs:
+            style, colour, label = _TOPS[rec["top"]]
+            i = int(np.argmin(np.abs(np.asarray(rec["t_over_Tc"]) - t)))
+            ax.plot(r / a0, np.asarray(rec["profiles"][i]) / p00, style, color=colour, label=label)
+        ax.plot(r / a0, zero / p00, "-", color="black", lw=1.2, label="zero order")
+        ax.set(xlabel="$r/a_0$", title="$t = 0^+$" if t == 0 else f"$t = {t:g}\\,T_c$", xlim=(0, r[-1] / a0))
+    axes[0].set(ylabel="contact pressure $p/p_0(0, 0^+)$")
+    axes[-1].legend(loc="upper right")
+    return fig
+
+
+@_styled
+def biphasic_errors(rows=None, quantity="delta"):
+    """The zero order's relative error in the approach (or the contact radius, ``quantity="a"``), |thin / FE - 1|,
+    against t / T_c and against t over layer 1's lateral drainage time a0^2 / (H_A k), for every stored run
+    (markers: the case; filled: free-draining, open: sealed; colour: h/a), with the 5 % line. From the stored
+    runs."""
+    rows = biphasic_creep_runs.load()[0] if rows is None else rows
+    fig = Figure(figsize=(9.5, 4.4), layout="constrained")
+    axes = fig.subplots(1, 2, sharey=True)
+    for (c, case) in enumerate(biphasic_creep_runs.CASES):
+        for j, hoa in enumerate(biphasic_creep_runs.H_OVER_A):
+            for top in ("free-draining", "sealed"):
+                sel = [r for r in biphasic_creep_runs.select(rows, case, hoa, top) if r["t_over_Tc"] > 0]
+                if not sel:
+                    continue
+                err = [abs(r[f"{quantity}_thin"] / r[f"{quantity}_fe"] - 1) for r in sel]
+                for ax, key in zip(axes, ("t_over_Tc", "t_over_drainage"), strict=True):
+                    ax.loglog([r[key] for r in sel], err, MARKERS[c], ls=LINESTYLES[0 if top == "sealed" else 1],
+                              lw=0.8, color=f"C{j}", ms=6, mfc=f"C{j}" if top == "free-draining" else "none")
+    for ax, xlabel in zip(axes, ("$t/T_c$", "$t/(a_0^2/H_A k)$"), strict=True):
+        ax.axhline(0.05, color="grey", lw=0.8, ls=":")
+        ax.set(xlabel=xlabel)
+    axes[0].set(ylabel="|zero order / FE − 1|, " + ("approach" if quantity == "delta" else "contact radius"))
+    handles = [Line2D([], [], ls="none", marker=MARKERS[c], color="black", mfc="none", ms=6, label=case)
+               for c, case in enumerate(biphasic_creep_runs.CASES)]
+    handles += [Line2D([], [], ls="-", color=f"C{j}", label=f"$h/a = {h:g}$")
+                for j, h in enumerate(biphasic_creep_runs.H_OVER_A)]
+    handles += [Line2D([], [], ls="--", marker="o", color="grey", label="free-draining (filled)"),
+                Line2D([], [], ls="-", marker="o", mfc="none", color="grey", label="sealed (open)")]
+    fig.legend(handles=handles, loc="outside lower center", ncols=3)
     return fig

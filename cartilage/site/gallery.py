@@ -64,8 +64,12 @@ class Entry:
 _IMPORTABLE = ({name: "cartilage" for name in ("ContactModel", "RampLoad", "StepLoad", "cases", "physical",
                                                "reference")}
                | {"figures": "cartilage.site"}
-               | {name: "cartilage.studies" for name in ("finite_strain", "presets", "thin_layer", "verification")})
+               | {name: "cartilage.studies" for name in ("biphasic", "finite_strain", "presets", "thin_layer",
+                                                       "verification")}
+               | {"creep": "cartilage.studies.biphasic"})
 
+_BIPHASIC = "validation, contact, checks = biphasic.load()  # stored FE runs: python -m cartilage data biphasic"
+_CREEP = "rows, records = creep.load()  # stored FE runs: python -m cartilage data biphasic-cases"
 _MODEL = "cases.DEFAULT"  # ContactModel(e1=0.6, e2=0.8, mu=2.0, chi=1.0), cartilage/cases.py
 _FIRST = "cases.FIRST_ORDER"  # the same with eps = 0.05
 _TIMES = "times=(0.0, 1.0, 3.0, 10.0)"
@@ -111,6 +115,12 @@ ENTRIES: tuple[Entry, ...] = (
           "rows, result = finite_strain.load()  # stored FE runs: python -m cartilage data finite-strain"),
     Entry("fig-surface-kinematics", "tangential", 'figures.surface_kinematics(result, strain=0.01, model="linear")',
           "rows, result = finite_strain.load()  # stored FE runs: python -m cartilage data finite-strain"),
+    Entry("fig-biphasic-validation", "creep", "figures.biphasic_validation(validation, checks)", _BIPHASIC),
+    Entry("fig-biphasic-creep-identical", "creep", 'figures.biphasic_creep(records, case="identical")', _CREEP),
+    Entry("fig-biphasic-creep-unequal", "creep", 'figures.biphasic_creep(records, case="unequal")', _CREEP),
+    Entry("fig-biphasic-profiles", "creep",
+          'figures.biphasic_profiles(records, case="identical", h_over_a=0.05, times=(0.0, 1.0, 3.0))', _CREEP),
+    Entry("fig-biphasic-errors", "creep", 'figures.biphasic_errors(rows, quantity="delta")', _CREEP),
 )
 
 

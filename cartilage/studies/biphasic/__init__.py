@@ -1,30 +1,30 @@
-"""The time dependence of the thin-layer model against a linear biphasic finite-element peer (issue 20, first part).
+"""The time dependence of the thin-layer model against a linear biphasic finite-element peer (the chapter ``creep``).
 
-The peer (:mod:`~cartilage.studies.biphasic.solver`, NGSolve, optional: ``requirements-fe.txt``) solves the linear
-biphasic mixture with intrinsically incompressible constituents, small strain, axisymmetric, Taylor-Hood P2-P1,
-backward Euler or variable-step BDF2 in time. It is validated on confined compression against the exact series of
-:mod:`.exact` (creep under a step stress; relaxation under a ramp displacement, Mow et al. 1980), with the errors'
-convergence in the time step and the mesh, then applied to the thin-layer chapter's contact problem: one layer of
-thickness h on a rigid impermeable flat base, pressed by a rigid, impermeable, frictionless paraboloid under a step
-force, at h/a in :data:`H_OVER_A`. Its approach, contact radius and centre pressure are compared with the zero-order
-thin-layer solution (:func:`cartilage.physical.solve` of the same joint, order 0), and its creep time with the
-library's 1/chi and the printed 1/chi_printed.
+The peer (NGSolve, optional: ``requirements-fe.txt``) solves the linear biphasic mixture with intrinsically
+incompressible constituents, small strain, axisymmetric, Taylor-Hood P2-P1, backward Euler or variable-step BDF2:
 
-Why one layer decides the two-layer question: two identical layers on two equal spheres are symmetric about the
-mid-plane, which is then frictionless and impermeable: each layer is one layer against a rigid frictionless
-impermeable plane. The library's ``chi = m (h1 k1 + h2 k2)`` gives for two identical layers the single layer's rate
-``3 mu_s k / h^2``; the printed ``sum 3 mu_n k_n / h_n^2`` gives twice that. The FE of one layer measures the rate.
+* :mod:`.solver`: one layer (confined compression, and contact with a rigid impermeable frictionless paraboloid);
+* :mod:`.two_layer`: two layers pressed together, pressure and flux continuous through the contact zone;
+* :mod:`.scales`: the zero-order force and radius of a two-layer run (no NGSolve);
+* :mod:`.exact`: the exact series of confined compression (Mow et al. 1980; no NGSolve);
+* :mod:`.creep`: the contact cases (two identical layers, two unequal layers; a step force and a ramp; free-draining
+  or sealed surfaces) beside the thin-layer zero order, the data set ``biphasic-cases``.
 
-What it found (``tests/test_biphasic.py``). With the top sealed (:data:`SEALED`, the thin-layer model's own
-condition: its zero-order pressure has zero slope at the edge, so no fluid leaves the zone), the FE approach follows
-the library's zero order, (delta/delta0)^3 = 1 + chi t, to 0.3 % at h/a = 0.05 and 2 % at 0.15 up to 3 T_c: the
-library's chi, not the printed sum (which for two identical layers predicts 16-17 % more approach at 3 T_c). With
-the free-draining top of a real joint, fluid also leaves through the surface beside the contact edge, and the layer
-creeps faster (26 % more approach at 3 T_c on the stored mesh, about 16 % on an edge refined four times; not yet
-converged): a limit of the thin-layer model, not of the FE.
+This module holds the data set ``biphasic``: the solver's validation on confined compression (creep under a step
+stress, relaxation after a ramp; errors against the series and their convergence in time step and mesh), and the
+one-layer contact runs at h/a in :data:`H_OVER_A` (one layer against a rigid plane: by the mid-plane's symmetry each
+of two identical layers on equal spheres) with their checks (:data:`CHECKS`: the lateral ladder, the thickness, the
+first step, the penalty, the time steps), which fix the lateral element of the cases (:func:`ladder`).
+
+What it found, in numbers in the chapter (``tests/test_biphasic.py``): with the surfaces outside the zone sealed (the
+thin-layer model's own assumption: its zero-order pressure has zero slope at the edge, so no fluid leaves the zone but
+along the layers) the FE creeps at the library's chi = m (h1 k1 + h2 k2), not at the printed sum, for identical and
+unequal layers; with the free-draining surfaces of a joint fluid also leaves through the surface beside the contact
+edge and the layers creep faster than the model allows: a limit of the thin-layer model, not of the FE.
 
 Units of the contact runs: h = 1, mu_s = 1, k = 1 (lambda_s = 0, drained Poisson ratio 0, H_A = 2); time in
-h^2 / (mu_s k), so T_c = 1/chi = 1/3. Units of the column runs: h = 1, H_A = 1, k = 1, time in tau = h^2/(H_A k).
+h^2 / (mu_s k), so T_c = 1/chi = 1/3 for one layer. Units of the column runs: h = 1, H_A = 1, k = 1, time in
+tau = h^2/(H_A k).
 """
 
 from __future__ import annotations
@@ -41,7 +41,8 @@ from ... import store
 from . import exact
 
 __all__ = ["available", "CREEP_TIMES", "RAMP_TIME", "H_OVER_A", "CONTACT_TIMES", "validation", "convergence",
-           "CHECKS", "contact_rows", "thin_layer", "creep_time", "compute", "save", "load", "DATASET", "FILES"]
+           "CHECKS", "ladder", "contact_rows", "thin_layer", "creep_time", "compute", "save", "load", "DATASET",
+           "FILES", "creep"]
 
 FILES = ("biphasic-validation.csv", "biphasic-contact.csv", "biphasic-checks.json")
 #: the times of the validation, over tau = h^2 / (H_A k)
@@ -58,9 +59,11 @@ CONTACT_TIMES = (0.0, 0.1, 0.5, 1.0, 3.0)
 #: 16 change delta(t)/delta(0) by < 1 %)
 CONTACT = {"nz": 4, "nr": 120, "steps": 24, "first": 1e-4, "strain": 0.02, "penalty": 300.0, "scheme": "be",
            "max_switch": 10}
-#: the checks at h/a = 0.15: the lateral ladder (nr = 30, 60 beside the stored 120), the first step, the penalty
+#: the checks at h/a = 0.15, free-draining: the lateral ladder (nr = 30, 60, 240, 480 beside the stored 120: lateral
+#: elements of 0.36, 0.18, 0.045, 0.023 h beside 0.09 h), the thickness (nz 8), the first step, the penalty, the steps
 CHECKS = (("nr 30", {"nr": 30}), ("nr 60", {"nr": 60}), ("nr 60, first step 1e-6", {"nr": 60, "first": 1e-6}),
-          ("nr 60, penalty x4", {"nr": 60, "penalty": 1200.0}))
+          ("nr 60, penalty x4", {"nr": 60, "penalty": 1200.0}), ("nr 240", {"nr": 240}),
+          ("nr 240, nz 8", {"nr": 240, "nz": 8}), ("nr 480", {"nr": 480}), ("steps 48", {"steps": 48}))
 CHI = 3.0  # 3 mu_s k / h^2 in the contact runs' units
 #: the thin-layer model's own condition on the surface: no flux through the top anywhere (its zero-order pressure
 #: has Q'(a) = 0 at the edge, so no fluid leaves the zone), against the free-draining top of the stored runs: the
@@ -154,13 +157,13 @@ def thin_layer(h_over_a: float, times_over_Tc, strain: float = CONTACT["strain"]
             h**2 / (mu * k), "F": F, "R": R}
 
 
-def creep_time(t, delta) -> dict:
+def creep_time(t, delta, start: float = 0.1 / CHI) -> dict:
     """The FE's creep rate from its approach history: the zero-order law is (delta / delta(0+))^3 = 1 + chi t (a
     step force: a^6 and so delta^3 grow like K F = F (1 + chi t)); ``chi_fit`` the least-squares slope of
     (delta / delta(0+))^3 - 1 against t, ``chi_log``: delta = D (1 + chi t)^(1/3) fitted with D free (log least
     squares), ``t_double``: the time at which (delta / delta(0+))^3 = 2 (1/chi in zero order), and
-    ``chi_window``: the slope of (delta / delta(0+))^3 = 1 + chi t fitted over 0.1 T_c <= t (past the early
-    transient)."""
+    ``chi_window``: the slope of (delta / delta(0+))^3 = 1 + chi t fitted over ``start`` <= t (past the early
+    transient; by default 0.1 T_c in the one-layer runs' units)."""
     from scipy.optimize import least_squares
 
     t, delta = np.asarray(t, float), np.asarray(delta, float)
@@ -170,10 +173,27 @@ def creep_time(t, delta) -> dict:
                         bounds=([1e-12, 1e-6], [np.inf, np.inf]))
     j = int(np.argmax(y >= 1.0))
     t_double = float(t[j - 1] + (1.0 - y[j - 1]) * (t[j] - t[j - 1]) / (y[j] - y[j - 1])) if y[-1] >= 1 else math.nan
-    w = t >= 0.1 / CHI - 1e-12
+    w = t >= start - 1e-12
     chi_window = float(np.sum(y[w] * t[w]) / np.sum(t[w] * t[w]))
     return {"chi_fit": chi_fit, "chi_log": float(fit.x[1]), "D_log": float(fit.x[0]), "t_double": t_double,
             "chi_window": chi_window}
+
+
+def ladder(checks, contact) -> list:
+    """The lateral ladder of the one-layer contact runs at h/a = 0.15, free-draining (:data:`CHECKS` beside the stored
+    run): for each, its label, the lateral element over h (1.3 a_max / nr), the approach at 3 T_c over its value at
+    0+ and the time to (delta/delta(0+))^3 = 2 over T_c; the coarsest first."""
+    a_max = (1.0 / 0.15) * (1.0 + 3.0) ** (1.0 / 6.0)
+    stored = [r for r in contact if r["h_over_a"] == 0.15 and r["top"] == "free-draining"]
+    main = next(r for r in checks["creep_rates"] if r["h_over_a"] == 0.15)
+    entries = [{"label": f"stored (nr {int(stored[0]['nr'])})", "nr": int(stored[0]["nr"]), "rows": stored,
+                "t_double": main["t_double"]}]
+    for v in checks["contact_checks"]:
+        entries.append({"label": v["label"], "nr": int(v["rows"][0]["nr"]), "rows": v["rows"],
+                        "t_double": v["t_double"]})
+    out = [{"label": e["label"], "element": 1.3 * a_max / e["nr"], "t_double": e["t_double"] * CHI,
+            "ratio": e["rows"][-1]["delta_fe"] / e["rows"][0]["delta_fe"]} for e in entries]
+    return sorted(out, key=lambda e: -e["element"])
 
 
 def contact_rows(h_over_a: float, settings=None, progress=None):
@@ -276,5 +296,7 @@ def load(folder=None):
 DATASET = store.register(store.Dataset(
     "biphasic", FILES, compute, save, load,
     "the thin-layer model's time dependence against a linear biphasic finite-element peer (confined compression "
-    "validation, contact creep)", "about ten minutes",
+    "validation, contact creep)", "about 25 minutes",
     requires="requirements-fe.txt (NGSolve; make fe-data installs it)", available=available))
+
+from . import creep  # noqa: E402  (registers the data set biphasic-cases)
