@@ -14,6 +14,7 @@ parts:
       - file: book/verification
       - file: book/thin-layer
       - file: book/tangential
+      - file: book/creep
   - caption: Reference
     chapters:
       - file: book/errata

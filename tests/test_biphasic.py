@@ -185,3 +185,129 @@ def test_free_draining_top_creeps_faster_than_the_sealed_one():
         assert drained[-1] / sealed[-1] > 1.1
         rows = [r for r in CONTACT if r["h_over_a"] == h_over_a and r["t_over_Tc"] == 0]
         assert rows[0]["delta_fe"] == pytest.approx(rows[1]["delta_fe"], rel=1e-9)
+
+
+# ---------------------------------------------------------------- the two-layer cases (data set biphasic-cases)
+
+from cartilage.studies.biphasic import creep  # noqa: E402
+
+try:
+    CASE_ROWS, CASE_RECORDS = creep.load()
+except FileNotFoundError:  # only while the data set is first computed
+    CASE_ROWS, CASE_RECORDS = [], {}
+
+
+def test_two_layer_rates_by_hand():
+    """chi = (h1 k1 + h2 k2) / (h1^3/(3 mu1) + h2^3/(3 mu2)) and the printed 3 mu1 k1/h1^2 + 3 mu2 k2/h2^2, by hand
+    for the unequal pair (0.5, 2, 0.5) against (1, 1, 1): (1 + 0.25) / (1/3 + 1/48) = 60/17 and 3 + 12 = 15."""
+    z = creep.zero_order_case("unequal", 0.05)
+    assert z["chi"] == pytest.approx(60 / 17, rel=1e-12)
+    assert z["chi_printed"] == pytest.approx(15.0, rel=1e-12)
+    thin = creep.thin_layer(creep.LAYER2, 0.05, [0.0])
+    assert thin["chi"] == pytest.approx(60 / 17, rel=1e-9)  # physical.Joint's chi, in the FE's units
+    assert thin["chi_printed"] == pytest.approx(15.0, rel=1e-9)
+
+
+@pytest.mark.parametrize("case", list(creep.CASES))
+def test_thin_layer_reference_is_the_closed_form(case):
+    """The zero order of each case, through physical.solve, against the closed form in the FE's units: a step force
+    gives a^6 = 96 R F (1 + t/T_c) / (pi m) and delta = a^2 / (4R) (``b_0(t)``, ``delta_0`` with e1 = e2 = 1); a ramp
+    to F at T_c gives K F = F (t/T_c + t^2 / (2 T_c^2)) during the ramp and F (1 + t/T_c - 1/2) after it."""
+    layer2, ramp = creep.CASES[case]
+    z = creep.zero_order_case(case, 0.05)
+    t = np.array([0.1, 0.5, 1.0, 3.0])
+    thin = creep.thin_layer(layer2, 0.05, t, ramp)
+    if ramp == 0:
+        KF = 1 + t
+    else:
+        KF = np.where(t <= ramp, t / ramp + t**2 / (2 * ramp), 1 + t - ramp / 2)
+    a = (96 * z["R"] * z["F"] * KF / (math.pi * z["m"])) ** (1 / 6)
+    assert thin["a"] == pytest.approx(a, rel=1e-5)
+    assert thin["delta"] == pytest.approx(a**2 / (4 * z["R"]), rel=1e-5)
+
+
+@pytest.mark.skipif(not CASE_ROWS, reason="book/data/biphasic-cases.csv not computed")
+def test_stored_cases_thin_layer_columns():
+    """The stored zero-order columns are what thin_layer gives now (the FE columns are the store's)."""
+    for case in creep.CASES:
+        for sel in ([r for r in CASE_ROWS if r["case"] == case and r["top"] == top and r["h_over_a"] == h]
+                    for top in ("free-draining", "sealed") for h in creep.H_OVER_A):
+            if not sel:
+                continue
+            layer2, ramp = creep.CASES[case]
+            thin = creep.thin_layer(layer2, sel[0]["h_over_a"], [r["t_over_Tc"] for r in sel], ramp)
+            assert [r["delta_thin"] for r in sel] == pytest.approx(list(thin["delta"]), rel=1e-9)
+            assert [r["a_thin"] for r in sel] == pytest.approx(list(thin["a"]), rel=1e-9)
+
+
+@pytest.mark.skipif(not CASE_ROWS, reason="book/data/biphasic-cases.csv not computed")
+def test_two_identical_layers_are_one_layer_against_a_rigid_plane():
+    """The mid-plane symmetry: the two-layer solver's identical pair against the one-layer solver with twice the
+    radius, sealed, h/a = 0.15: the approach twice the one layer's to 1e-3 (measured 2.4e-5, Newton's and the
+    penalty's differences)."""
+    sym = CASE_RECORDS["symmetry"]
+    assert sym["delta"] < 1e-3 and sym["a"] < 1e-3
+
+
+@pytest.mark.skipif(not CASE_ROWS, reason="book/data/biphasic-cases.csv not computed")
+def test_sealed_cases_creep_at_the_librarys_rate():
+    """With the surfaces sealed outside the zone (the thin-layer model's assumption) the FE approach's fitted rate is
+    the library's chi to 15 % (measured: see the chapter) for identical and unequal layers at both h/a, and, for the
+    unequal pair, far from the printed sum (4.25 times chi): the FE approach at 3 T_c over its value at 0+ is within
+    5 % of the library's 4^(1/3) and at least 25 % below the printed 13.75^(1/3)."""
+    for e in creep.summary(CASE_ROWS, CASE_RECORDS)["runs"]:
+        if e["top"] == "sealed" and e["rate"] is not None:
+            assert e["rate"] == pytest.approx(1.0, rel=0.15), e
+    for h in creep.H_OVER_A:
+        sel = creep.select(CASE_ROWS, "unequal", h, "sealed")
+        ratio = sel[-1]["delta_fe"] / sel[0]["delta_fe"]
+        assert ratio == pytest.approx(4 ** (1 / 3), rel=0.05)
+        assert ratio < 0.75 * (1 + 3 * 15 * 17 / 60) ** (1 / 3)
+
+
+@pytest.mark.skipif(not CASE_ROWS, reason="book/data/biphasic-cases.csv not computed")
+def test_free_draining_cases_creep_faster_than_sealed():
+    """Free-draining surfaces beside the zone: the approach at 3 T_c over its value at 0+ exceeds the sealed run's by
+    more than 10 % in every step case (the lateral ladder bounds the mesh's part at about 2 %), and the undrained
+    instant is the same for both (the same elastic solve)."""
+    for case in ("identical", "unequal"):
+        for h in creep.H_OVER_A:
+            free, sealed = (creep.select(CASE_ROWS, case, h, top) for top in ("free-draining", "sealed"))
+            assert free[0]["delta_fe"] == pytest.approx(sealed[0]["delta_fe"], rel=1e-6)
+            assert free[-1]["delta_fe"] / sealed[-1]["delta_fe"] > 1.1
+
+
+@pytest.mark.skipif(not CASE_ROWS, reason="book/data/biphasic-cases.csv not computed")
+def test_stored_case_rates_follow_from_the_histories():
+    """The stored rates are creep_time of the stored histories (t <= 3 T_c, over T_c), and the ramp runs have none."""
+    for rec in CASE_RECORDS["runs"]:
+        if creep.CASES[rec["case"]][1] > 0:
+            assert "chi_fit" not in rec
+            continue
+        Tc = 1 / rec["chi_library"]
+        t, delta = np.asarray(rec["history"]["t"]) / Tc, np.asarray(rec["history"]["delta"])
+        keep = t <= 3 * (1 + 1e-9)
+        assert bp.creep_time(t[keep], delta[keep], start=0.1)["chi_fit"] == pytest.approx(rec["chi_fit"], rel=1e-9)
+
+
+@pytest.mark.skipif(not CASE_ROWS, reason="book/data/biphasic-cases.csv not computed")
+def test_ladder_of_the_free_draining_contact_converges():
+    """The lateral ladder (one layer, h/a = 0.15, free-draining): the approach at 3 T_c over 0+ falls monotonically as
+    the element halves from 0.36 h to 0.023 h, the steps shrinking (0.085, 0.053, 0.034, 0.008): the stored 0.09 h is
+    within 3 % of the finest. Twice the time steps move it by < 1 %."""
+    lad = {e["label"]: e for e in bp.ladder(CHECKS, CONTACT)}
+    chain = [lad[k]["ratio"] for k in ("nr 30", "nr 60", "stored (nr 120)", "nr 240", "nr 480")]
+    assert all(a > b for a, b in zip(chain, chain[1:-1], strict=False))
+    assert chain[2] / chain[4] - 1 < 0.03
+    assert abs(lad["steps 48"]["ratio"] / lad["stored (nr 120)"]["ratio"] - 1) < 0.01
+
+
+@pytest.mark.skipif(bool(bp.available()), reason=bp.available() or "NGSolve is installed")
+@pytest.mark.skipif(not CASE_ROWS, reason="book/data/biphasic-cases.csv not computed")
+def test_coarse_sealed_case_recompute_against_the_store():
+    """Two identical layers at h/a = 0.15, sealed, on lateral elements twice the stored size (0.18 h, about half a
+    minute): the approach within 1e-3 of the stored run's at every reported time (measured 6e-5). The contact radius
+    is not compared: it is read where the contact pressure vanishes and moves by up to one element (0.18 h)."""
+    rows, _ = creep.run("identical", 0.15, False, {"element": 0.18})
+    stored = creep.select(CASE_ROWS, "identical", 0.15, "sealed")
+    assert [r["delta_fe"] for r in rows] == pytest.approx([r["delta_fe"] for r in stored], rel=1e-3)

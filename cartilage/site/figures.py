@@ -912,12 +912,12 @@ def biphasic_profiles(records=None, case="identical", h_over_a=0.05, times=(0.0,
 
 @_styled
 def biphasic_errors(rows=None, quantity="delta"):
-    """The zero order's relative error in the approach (or the contact radius, ``quantity="a"``), |thin / FE - 1|,
-    against t / T_c and against t over layer 1's lateral drainage time a0^2 / (H_A k), for every stored run
-    (markers: the case; filled: free-draining, open: sealed; colour: h/a), with the 5 % line. From the stored
-    runs."""
+    """The zero order's relative error in the approach (or the contact radius, ``quantity="a"``), thin / FE - 1 in %,
+    against t / T_c and against t over layer 1's lateral drainage time a0^2 / (H_A k), log-linear, for every stored
+    run (markers: the case; filled and dashed: free-draining, open and solid: sealed; colour: h/a), with the 5 % band
+    (dotted). From the stored runs."""
     rows = biphasic_creep_runs.load()[0] if rows is None else rows
-    fig = Figure(figsize=(9.5, 4.4), layout="constrained")
+    fig = Figure(figsize=(9.5, 4.6), layout="constrained")
     axes = fig.subplots(1, 2, sharey=True)
     for (c, case) in enumerate(biphasic_creep_runs.CASES):
         for j, hoa in enumerate(biphasic_creep_runs.H_OVER_A):
@@ -925,14 +925,16 @@ def biphasic_errors(rows=None, quantity="delta"):
                 sel = [r for r in biphasic_creep_runs.select(rows, case, hoa, top) if r["t_over_Tc"] > 0]
                 if not sel:
                     continue
-                err = [abs(r[f"{quantity}_thin"] / r[f"{quantity}_fe"] - 1) for r in sel]
+                err = [100 * (r[f"{quantity}_thin"] / r[f"{quantity}_fe"] - 1) for r in sel]
                 for ax, key in zip(axes, ("t_over_Tc", "t_over_drainage"), strict=True):
-                    ax.loglog([r[key] for r in sel], err, MARKERS[c], ls=LINESTYLES[0 if top == "sealed" else 1],
-                              lw=0.8, color=f"C{j}", ms=6, mfc=f"C{j}" if top == "free-draining" else "none")
+                    ax.semilogx([r[key] for r in sel], err, MARKERS[c], ls=LINESTYLES[0 if top == "sealed" else 1],
+                                lw=0.8, color=f"C{j}", ms=6, mfc=f"C{j}" if top == "free-draining" else "none")
     for ax, xlabel in zip(axes, ("$t/T_c$", "$t/(a_0^2/H_A k)$"), strict=True):
-        ax.axhline(0.05, color="grey", lw=0.8, ls=":")
+        for level in (-5, 5):
+            ax.axhline(level, color="grey", lw=0.8, ls=":")
+        ax.axhline(0, color="black", lw=0.6)
         ax.set(xlabel=xlabel)
-    axes[0].set(ylabel="|zero order / FE − 1|, " + ("approach" if quantity == "delta" else "contact radius"))
+    axes[0].set(ylabel="zero order / FE − 1 (%), " + ("approach" if quantity == "delta" else "contact radius"))
     handles = [Line2D([], [], ls="none", marker=MARKERS[c], color="black", mfc="none", ms=6, label=case)
                for c, case in enumerate(biphasic_creep_runs.CASES)]
     handles += [Line2D([], [], ls="-", color=f"C{j}", label=f"$h/a = {h:g}$")
