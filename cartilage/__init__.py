@@ -40,10 +40,11 @@ Studies (:mod:`cartilage.studies`), each computing what its chapter cites and ow
 * :mod:`cartilage.studies.thin_layer` -- the thin-layer model against three-dimensional elasticity;
 * :mod:`cartilage.studies.finite_strain` -- the tangential term against a finite-strain finite-element peer
   (its ``solver`` needs NGSolve, ``requirements-fe.txt``);
-* :mod:`cartilage.studies.biphasic` -- the time dependence against a linear biphasic finite-element peer: its
-  ``exact`` confined-compression series, its ``solver`` (NGSolve), validated on confined compression; in contact,
-  with the top sealed as the thin-layer model assumes, it creeps at the library's rate, not the printed one, and
-  with a free-draining top faster (no chapter yet: issue 20).
+* :mod:`cartilage.studies.biphasic` -- the time dependence against a linear biphasic finite-element peer (the creep
+  chapter): its ``exact`` confined-compression series, its ``solver`` of one layer and ``two_layer`` solver of two
+  (NGSolve), validated on confined compression; its ``creep`` cases: with the surfaces beside the zone sealed, as the
+  thin-layer model assumes, two layers creep at the library's rate, not the printed one, and with free-draining
+  surfaces faster.
 
 The book's machinery (:mod:`cartilage.site`): :mod:`~cartilage.site.report` and :mod:`~cartilage.site.paper`
 (numbers as printed, the paper's equation numbers), :mod:`~cartilage.site.sliders` (the explorers' one table),
