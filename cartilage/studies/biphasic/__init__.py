@@ -266,15 +266,13 @@ def compute(progress=print):
     return rows, contact, checks
 
 
-def save(data, folder=None) -> None:
-    rows, contact, checks = data
-    for name, table in ((FILES[0], rows), (FILES[1], contact)):
-        fields = list(dict.fromkeys(k for row in table for k in row))
-        with open(store.path(name, folder), "w", newline="") as f:
-            writer = csv.DictWriter(f, fieldnames=fields)
-            writer.writeheader()
-            writer.writerows(table)
-    store.path(FILES[2], folder).write_text(json.dumps(checks, indent=1, default=float) + "\n")
+def write_rows(name, rows, folder=None) -> None:
+    """A stored table: ``rows`` (dicts) as the CSV file ``name`` of the data folder, their keys' union as columns."""
+    fields = list(dict.fromkeys(k for row in rows for k in row))
+    with open(store.path(name, folder), "w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=fields)
+        writer.writeheader()
+        writer.writerows(rows)
 
 
 def _number(text):
@@ -284,13 +282,23 @@ def _number(text):
         return text
 
 
+def read_rows(name, folder=None) -> list:
+    """The rows of a stored CSV table, numbers as floats."""
+    with open(store.path(name, folder), newline="") as f:
+        return [{k: _number(v) for k, v in row.items()} for row in csv.DictReader(f)]
+
+
+def save(data, folder=None) -> None:
+    rows, contact, checks = data
+    write_rows(FILES[0], rows, folder)
+    write_rows(FILES[1], contact, folder)
+    store.path(FILES[2], folder).write_text(json.dumps(checks, indent=1, default=float) + "\n")
+
+
 def load(folder=None):
     """(validation rows, contact rows, checks)."""
-    out = []
-    for name in FILES[:2]:
-        with open(store.path(name, folder), newline="") as f:
-            out.append([{k: _number(v) for k, v in row.items()} for row in csv.DictReader(f)])
-    return out[0], out[1], json.loads(store.path(FILES[2], folder).read_text())
+    checks = json.loads(store.path(FILES[2], folder).read_text())
+    return read_rows(FILES[0], folder), read_rows(FILES[1], folder), checks
 
 
 DATASET = store.register(store.Dataset(

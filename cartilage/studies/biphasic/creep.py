@@ -13,7 +13,6 @@ T_c = 1/chi with the library's chi = m (h1 k1 + h2 k2).
 
 from __future__ import annotations
 
-import csv
 import json
 import math
 import time
@@ -200,27 +199,18 @@ def compute(progress=print, only=None):
 
 
 def save(data, folder=None) -> None:
+    from . import write_rows
+
     rows, records = data
-    fields = list(dict.fromkeys(k for row in rows for k in row))
-    with open(store.path(FILES[0], folder), "w", newline="") as f:
-        writer = csv.DictWriter(f, fieldnames=fields)
-        writer.writeheader()
-        writer.writerows(rows)
+    write_rows(FILES[0], rows, folder)
     store.path(FILES[1], folder).write_text(json.dumps(records, indent=1, default=float) + "\n")
-
-
-def _number(text):
-    try:
-        return float(text)
-    except ValueError:
-        return text
 
 
 def load(folder=None):
     """(rows, records)."""
-    with open(store.path(FILES[0], folder), newline="") as f:
-        rows = [{k: _number(v) for k, v in row.items()} for row in csv.DictReader(f)]
-    return rows, json.loads(store.path(FILES[1], folder).read_text())
+    from . import read_rows
+
+    return read_rows(FILES[0], folder), json.loads(store.path(FILES[1], folder).read_text())
 
 
 def _available():
