@@ -121,19 +121,21 @@ def time_grid(first: float, last: float, steps: int, extra=()):
     return np.unique(grid)
 
 
-def _strain(u):
+def _strain(u, c=1.0):
+    """The axisymmetric strain of u in (r, z); ``c`` = dz-derivative over the mesh's second coordinate's (a layer
+    mapped onto a strip, :mod:`.two_layer`; 1 on the physical mesh)."""
     g = grad(u)
-    e = 0.5 * (g[0, 1] + g[1, 0])
-    return CF((g[0, 0], e, 0, e, g[1, 1], 0, 0, 0, u[0] / x), dims=(3, 3))
+    e = 0.5 * (c * g[0, 1] + g[1, 0])
+    return CF((g[0, 0], e, 0, e, c * g[1, 1], 0, 0, 0, u[0] / x), dims=(3, 3))
 
 
-def _div(u):
+def _div(u, c=1.0):
     g = grad(u)
-    return g[0, 0] + g[1, 1] + u[0] / x
+    return g[0, 0] + c * g[1, 1] + u[0] / x
 
 
-def _energy(u, lam, mu):
-    e = _strain(u)
+def _energy(u, lam, mu, c=1.0):
+    e = _strain(u, c)
     return 0.5 * lam * Trace(e) ** 2 + mu * InnerProduct(e, e)
 
 

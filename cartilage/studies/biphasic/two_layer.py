@@ -41,7 +41,6 @@ from ngsolve import (
     Integrate,
     NumberSpace,
     Parameter,
-    Trace,
     Variation,
     VectorH1,
     ds,
@@ -52,26 +51,14 @@ from ngsolve import (
 )
 
 from .scales import zero_order
-from .solver import DRAIN, SETTLED, SMOOTHING, _positive, _Scheme, graded, structured_mesh, time_grid
+from .solver import DRAIN, SETTLED, SMOOTHING, _div, _energy, _positive, _Scheme, graded, structured_mesh, time_grid
 
 __all__ = ["two_layers"]
 
 
-def _strain(u, c):
-    g = grad(u)
-    e = 0.5 * (c * g[0, 1] + g[1, 0])
-    return CF((g[0, 0], e, 0, e, c * g[1, 1], 0, 0, 0, u[0] / x), dims=(3, 3))
-
-
-def _div(u, c):
-    g = grad(u)
-    return g[0, 0] + c * g[1, 1] + u[0] / x
-
-
 def _layer(u, p, star, dts, c, h, mu, lam, k):
-    e = _strain(u, c)
     gp = CF((grad(p)[0], c * grad(p)[1]))
-    return (0.5 * lam * Trace(e) ** 2 + mu * InnerProduct(e, e) - p * (_div(u, c) - _div(star, c))
+    return (_energy(u, lam, mu, c) - p * (_div(u, c) - _div(star, c))
             - 0.5 * dts * k * InnerProduct(gp, gp)) * h * x * dx
 
 
