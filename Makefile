@@ -9,11 +9,13 @@ NOTEBOOKS := $(wildcard book/*.ipynb)
 export JUPYTER_PREFER_ENV_PATH := 1
 export MPLBACKEND := Agg
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
-# nbval on every chapter: two notebooks at a time, each in its own kernel; a cell that takes longer than the book
-# build's timeout (_config.yml) fails
+# nbval on every chapter: two notebooks at a time, each in its own kernel, which listens on Unix sockets (-p
+# tools.kernels: no TCP port to race for with other processes); a cell that takes longer than _config.yml's timeout
+# fails, and so does a kernel that has not answered within tools/kernels.py's STARTUP_TIMEOUT
 CELL_TIMEOUT := $(shell sed -n 's/^  timeout: *\([0-9]*\).*/\1/p' _config.yml)
+STARTUP_TIMEOUT := $(shell sed -n 's/^STARTUP_TIMEOUT = *\([0-9]*\).*/\1/p' tools/kernels.py)
 NBVAL := -m pytest --nbval --nbval-current-env --nbval-sanitize-with book/sanitize.cfg --nbval-cell-timeout=$(CELL_TIMEOUT) \
-  -n 2 --dist loadfile -p no:cacheprovider book
+  --nbval-kernel-startup-timeout=$(STARTUP_TIMEOUT) -p tools.kernels -n 2 --dist loadfile -p no:cacheprovider book
 # Another machine's arithmetic, on this one (tools/other_machine.py): numpy's exp, log, sin, cbrt, ... with other last
 # bits, glibc's libm without its AVX and FMA variants, one BLAS thread and, on x86-64, OpenBLAS's Sandybridge
 # kernels (other summation orders). A stored output that prints digits below the noise of its computation fails.

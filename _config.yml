@@ -6,11 +6,14 @@ only_build_toc_files: true
 exclude_patterns: [".venv/*", "_build/*", "README.md", "**/.ipynb_checkpoints/*", "tests/*", "cartilage/*", ".pytest_cache/*", ".hypothesis/*", ".ruff_cache/*", "figures/*", "*.egg-info/*", "book/_ext/*", "book/_static/*"]
 
 execute:
-  # Every build re-runs every chapter: jupyter-cache keys on cell code only and would miss library changes.
-  execute_notebooks: force
-  # seconds per cell: the slowest cell takes 17 s here (identities, sympy), so a stall fails the build within
-  # ten times that, naming the chapter and the cell; book/_ext/kernel_polling.py removes the cause of the 600 s stalls
-  timeout: 180
+  # The book is built from the chapters' stored outputs: `make test` first executes every chapter twice under nbval,
+  # which compares each cell's output with the stored one, so the build shows what has just been reproduced and
+  # starts no kernel (tools/kernels.py says why that matters on a busy machine); `make notebooks` stores them.
+  execute_notebooks: "off"
+  # seconds per cell, for nbval and `make notebooks`: the slowest cell takes 17 s on a quiet machine (identities,
+  # sympy) and up to 9 times longer with the cores loaded (load average 18 on 2 cores), so a stall fails a cell
+  # within four times that, naming the chapter and the cell
+  timeout: 600
   allow_errors: false
   stderr_output: warn
 
@@ -40,8 +43,6 @@ launch_buttons:
 sphinx:
   # book/_ext/offline.py: no script from another host (thebe removed, BokehJS served by the book)
   local_extensions:
-    # book/_ext/kernel_polling.py: no lost kernel message can stall a chapter's execution
-    kernel_polling: book/_ext
     offline: book/_ext
     # book/_ext/gallery_images.py: the gallery page's images, from the chapters, written into the built book
     gallery_images: book/_ext

@@ -1,8 +1,9 @@
 """Execute the book's notebooks in place and store their outputs (``make notebooks``).
 
 Each notebook runs in its own folder with the python3 kernel of the current environment; no per-cell
-timing metadata is recorded, so re-running an unchanged chapter changes only what its code prints. Kernel messages
-are polled as in the book's build (``book/_ext/kernel_polling.py``), with the same per-cell timeout. The widget
+timing metadata is recorded, so re-running an unchanged chapter changes only what its code prints. The kernel listens
+on Unix sockets and its messages are polled in slices (``tools/kernels.py``); the per-cell timeout is nbval's
+(``_config.yml``). The widget
 state of the live explorers (a snapshot of their sliders and images, useless without a kernel) is not stored, and
 the id of each explorer's view is named after its chapter and cell, so that re-running a chapter leaves it unchanged.
 """
@@ -15,8 +16,8 @@ import nbformat
 import yaml
 from nbclient import NotebookClient
 
-sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "book" / "_ext"))
-import kernel_polling  # noqa: E402
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import kernels  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 #: seconds per cell: the book build's (_config.yml)
@@ -31,6 +32,7 @@ def execute(path: Path, timeout: int = TIMEOUT) -> None:
         cell.metadata.pop("execution", None)
     # coalesce_streams: one stdout block per cell, however the kernel happened to flush it
     NotebookClient(nb, timeout=timeout, kernel_name="python3", record_timing=False, coalesce_streams=True,
+                   kernel_manager_class=kernels.AsyncIPCKernelManager, startup_timeout=kernels.STARTUP_TIMEOUT,
                    resources={"metadata": {"path": str(path.parent)}}).execute()
     nb.metadata.pop("widgets", None)
     for index, cell in enumerate(nb.cells):
@@ -43,6 +45,6 @@ def execute(path: Path, timeout: int = TIMEOUT) -> None:
 
 
 if __name__ == "__main__":
-    kernel_polling.install()  # no lost kernel message stalls a chapter (book/_ext/kernel_polling.py)
+    kernels.install()  # no lost kernel message stalls a chapter (tools/kernels.py)
     for name in sys.argv[1:]:
         execute(Path(name))

@@ -1,6 +1,7 @@
-"""The fix for the silent stall of a chapter's execution (book/_ext/kernel_polling.py), on a socket whose every
-wake-up is lost: pyzmq's poll then sees a waiting message only when its timeout ends (pyzmq issue 1558), which is
-how the first-order chapter took 625 s instead of 21 s."""
+"""The kernels that execute the chapters (tools/kernels.py): over IPC, with no TCP port another process can take; and
+the fix for the silent stall of a chapter's execution, on a socket whose every wake-up is lost: pyzmq's poll then
+sees a waiting message only when its timeout ends (pyzmq issue 1558), which is how the first-order chapter took 625 s
+instead of 21 s."""
 
 import asyncio
 import sys
@@ -14,8 +15,8 @@ import zmq.asyncio
 from jupyter_client.channels import AsyncZMQSocketChannel
 from jupyter_client.session import Session
 
-sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "book" / "_ext"))
-import kernel_polling  # noqa: E402
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "tools"))
+import kernels as kernel_polling  # noqa: E402
 
 
 class LosesWakeUps:
@@ -102,44 +103,45 @@ def test_the_timeout_is_kept(channel_and_sender):
 
 def test_install_is_idempotent():
     kernel_polling.install()
-    from nbclient import NotebookClient
-
-    first = NotebookClient.async_start_new_kernel_client
     kernel_polling.install()
-    assert NotebookClient.async_start_new_kernel_client is first
     assert AsyncZMQSocketChannel.get_msg is kernel_polling._get_msg
 
 
-def test_a_kernel_that_dies_while_starting_is_started_again():
-    """The retry of start_new_kernel_client: a first start that fails as a kernel whose port was taken fails
-    (RuntimeError, 'Kernel died before replying'), then a new kernel manager and kernel, then success."""
-    calls = []
+@pytest.mark.parametrize("manager", ["IPCKernelManager", "AsyncIPCKernelManager"])
+def test_a_kernel_over_ipc_binds_no_tcp_port_and_leaves_no_file(manager):
+    """The kernel's connection file names Unix sockets in a private folder; the folder is gone after shutdown."""
+    import os
 
-    class Client:
-        km = None
-        log = __import__("logging").getLogger("test")
+    km = getattr(kernel_polling, manager)(kernel_name="python3")
+    km.write_connection_file()
+    folder = os.path.dirname(km.ip)
+    try:
+        assert km.transport == "ipc"
+        assert os.path.basename(folder).startswith("kernel-") and len(km.ip.encode()) + 2 < 107
+        assert sorted(km.ports) == [1, 2, 3, 4, 5]
+    finally:
+        done = km.cleanup_resources()
+        if asyncio.iscoroutine(done):
+            asyncio.run(done)
+    assert not os.path.exists(folder)
 
-        def create_kernel_manager(self):
-            calls.append("manager")
-            self.km = object()
-            return self.km
 
-        async def async_start_new_kernel(self):
-            calls.append("kernel")
+def test_nbval_starts_its_kernels_over_ipc_and_they_answer():
+    """The pytest plugin hands nbval the IPC manager; a kernel started as nbval starts it runs a cell."""
+    import nbval.kernel
 
-    async def start(self):
-        calls.append("client")
-        if calls.count("client") == 1:
-            self.km = None  # what nbclient's failed start does: cleans up and drops the manager
-            raise RuntimeError("Kernel died before replying to kernel_info")
-        return "client ready"
-
-    client = Client()
-    assert asyncio.run(kernel_polling._retrying(start)(client)) == "client ready"
-    assert calls == ["client", "manager", "kernel", "client"]
-
-    async def always_fails(self):
-        raise RuntimeError("Kernel died before replying to kernel_info")
-
-    with pytest.raises(RuntimeError, match="Kernel died"):
-        asyncio.run(kernel_polling._retrying(always_fails)(Client()))
+    before = nbval.kernel.KernelManager
+    try:
+        kernel_polling.pytest_configure(None)
+        kernel = nbval.kernel.RunningKernel("python3", startup_timeout=kernel_polling.STARTUP_TIMEOUT)
+        try:
+            assert kernel.km.transport == "ipc"
+            msg_id = kernel.execute_cell_input("6 * 7", allow_stdin=False)
+            kernel.await_reply(msg_id, timeout=60)  # raises unless the reply comes, with status ok
+            result = next(m for m in iter(lambda: kernel.get_message("iopub", timeout=60), None)
+                          if m["msg_type"] == "execute_result")
+            assert result["content"]["data"]["text/plain"] == "42"
+        finally:
+            kernel.stop()
+    finally:
+        nbval.kernel.KernelManager = before
