@@ -10,7 +10,10 @@ Commands:
 * ``gallery``: rewrite the gallery page ``book/gallery.md`` from :data:`cartilage.site.gallery.ENTRIES`.
 
 A destination is checked before anything is computed: an empty, unwritable or existing-file ``--out`` is an
-error, said at once. Exit status: 0 done, 1 a data set could not be made here, 2 a usage error.
+error, said at once. Every file is written whole or not at all (:func:`cartilage.store.replacing`). An expected
+failure (a stored file missing or corrupt, a write that fails, Ctrl-C) is said in one line, without a traceback.
+Exit status: 0 done, 1 a data set or a figure could not be made or written here, 2 a usage error, 130 interrupted
+(Ctrl-C; the files written before it are whole, the one being written is left as it was).
 """
 
 from __future__ import annotations
@@ -104,6 +107,8 @@ def _gallery(argv) -> int:
 
 
 def main(argv=None) -> int:
+    from .store import StoredDataError
+
     argv = sys.argv[1:] if argv is None else list(argv)
     if not argv or argv[0] in ("-h", "--help"):
         print(__doc__.strip())
@@ -112,7 +117,21 @@ def main(argv=None) -> int:
         print(f"python -m cartilage: unknown command {argv[0]!r}; the commands are {', '.join(COMMANDS)} "
               f"(python -m cartilage --help)", file=sys.stderr)
         return 2
-    return {"data": _data, "figures": _figures, "gallery": _gallery}[argv[0]](argv[1:])
+    prog = f"python -m cartilage {argv[0]}"
+    try:
+        return {"data": _data, "figures": _figures, "gallery": _gallery}[argv[0]](argv[1:])
+    except KeyboardInterrupt:
+        print(f"\n{prog}: interrupted; every file written is whole, the one being written was left as it was",
+              file=sys.stderr)
+        return 130
+    except StoredDataError as error:
+        print(f"{prog}: {error}", file=sys.stderr)
+        return 1
+    except OSError as error:  # a write that failed: a full disk, a file-size limit, a folder that went away
+        where = f": {error.filename}" if error.filename else ""
+        print(f"{prog}: {error.strerror or error}{where}; no file was left half-written (the previous one, if any, "
+              f"is unchanged)", file=sys.stderr)
+        return 1
 
 
 if __name__ == "__main__":

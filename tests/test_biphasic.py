@@ -7,13 +7,15 @@ import math
 import numpy as np
 import pytest
 
-from cartilage import physical
+from cartilage import physical, store
 from cartilage.studies import biphasic as bp
 from cartilage.studies.biphasic import exact
 
 try:
     ROWS, CONTACT, CHECKS = bp.load()
-except FileNotFoundError:  # only while the data set is first computed
+except store.StoredDataError as error:  # only while the data set is first computed
+    if "missing" not in error.problem:
+        raise
     ROWS, CONTACT, CHECKS = [], [], {}
 
 T = np.array(bp.CREEP_TIMES)
@@ -193,7 +195,9 @@ from cartilage.studies.biphasic import creep  # noqa: E402
 
 try:
     CASE_ROWS, CASE_RECORDS = creep.load()
-except FileNotFoundError:  # only while the data set is first computed
+except store.StoredDataError as error:  # only while the data set is first computed
+    if "missing" not in error.problem:
+        raise
     CASE_ROWS, CASE_RECORDS = [], {}
 
 

@@ -14,13 +14,16 @@ import sympy as sp
 from scipy.integrate import solve_ivp
 from scipy.optimize import brentq
 
+from cartilage import store
 from cartilage.studies import finite_strain as fs
 from cartilage.studies import thin_layer
 from cartilage.symbolic.formulation import tangential_first_order
 
 try:
     ROWS, RESULT = fs.load()
-except FileNotFoundError:  # only while the data set is first computed
+except store.StoredDataError as error:  # only while the data set is first computed
+    if "missing" not in error.problem:
+        raise
     ROWS, RESULT = [], {}
 INDEX = {(r["case"], r["h_over_a"], r["strain"], r["model"]): r for r in ROWS}
 

@@ -166,7 +166,8 @@ def make_all(out, labels=None, formats=("png", "pdf"), dpi: int = 150, progress=
         fig = make(e.label)
         for fmt in formats:
             path = out / f"{e.label.removeprefix('fig-')}.{fmt}"
-            fig.savefig(path, dpi=dpi, bbox_inches="tight")  # as the chapters show it
+            with store.replacing(path, binary=True) as f:  # whole or not at all
+                fig.savefig(f, format=fmt, dpi=dpi, bbox_inches="tight")  # as the chapters show it
             paths.append(path)
         if progress:
             progress(f"[{i:2d}/{len(chosen)}] {e.label:30s} {e.function:26s} {time.perf_counter() - start:5.1f} s"
@@ -277,5 +278,5 @@ def page_text(book=None) -> str:
 def write_page(path=None) -> Path:
     """Write the gallery page ``book/gallery.md`` (:func:`page_text`)."""
     path = Path(path or BOOK / "gallery.md")
-    path.write_text(page_text(), encoding="utf-8")
+    store.write_text(path, page_text())
     return path

@@ -105,12 +105,7 @@ def _braced(text: str, start: int) -> str:
 @lru_cache(maxsize=1)
 def _stored() -> dict:
     """The stored table, read once per process (callers copy what they return)."""
-    import json
-
-    if not STORED.exists():
-        raise FileNotFoundError(f"{STORED} is missing: regenerate it from the paper's source with "
-                                f"{store.command('paper-equations')}")
-    return json.loads(STORED.read_text(encoding="utf-8"))
+    return _load()
 
 
 def equation_numbers(path=None) -> dict:
@@ -161,11 +156,7 @@ def compute(progress=None, path=PAPER) -> dict:
 
 def save(data, folder=None) -> Path:
     """Write ``paper-equations.json`` into ``folder`` (default: the book's)."""
-    import json
-
-    out = store.path(STORED.name, folder)
-    out.write_text(json.dumps(data, indent=1, ensure_ascii=False) + "\n", encoding="utf-8")
-    return out
+    return store.write_json(store.path(STORED.name, folder), data, ensure_ascii=False)
 
 
 def write(out_dir, path=PAPER) -> Path:
@@ -175,9 +166,7 @@ def write(out_dir, path=PAPER) -> Path:
 
 
 def _load(folder=None) -> dict:
-    import json
-
-    return json.loads(store.path(STORED.name, folder).read_text(encoding="utf-8"))
+    return store.read_json("paper-equations", STORED.name, folder, keys=("numbers", "sections", "unlabelled"))
 
 
 DATASET = store.register(store.Dataset(

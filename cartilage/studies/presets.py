@@ -10,7 +10,6 @@ reads them back. Each preset's contact zone is checked against the limits of the
 
 from __future__ import annotations
 
-import json
 import math
 import warnings
 
@@ -241,12 +240,12 @@ def save(data, folder=None) -> None:
         "tangential_sign": TANGENTIAL_SIGN, "kinematics": KINEMATICS,
         "note": "SI units; semi_axes along the model's x1 (the more curved direction) and x2; see "
                 "cartilage/studies/presets.py", "presets": data}
-    store.path(FILE, folder).write_text(json.dumps(record, indent=1) + "\n")
+    store.write_json(store.path(FILE, folder), record)
 
 
 def load(folder=None) -> dict:
     """Read ``presets.json`` (default: the book's)."""
-    return json.loads(store.path(FILE, folder).read_text())
+    return store.read_json("presets", FILE, folder, keys=("presets", "settings", "kinematics"))
 
 
 DATASET = store.register(store.Dataset(

@@ -29,8 +29,6 @@ data and the fits need only numpy and scipy.
 
 from __future__ import annotations
 
-import csv
-import json
 import time
 
 import numpy as np
@@ -39,7 +37,7 @@ from scipy.special import ellipe, ellipk
 
 from .. import store, zero_order
 from ..model import ContactModel
-from . import presets
+from . import missing, presets, require
 
 __all__ = ["thin_layer_solution", "hertz_elliptic", "layer_contact", "halfspace_contact", "run_case", "CASES",
            "NU", "load", "fit_power_law", "peer_available", "DATASET", "QUANTITIES", "SHAPES", "JOINT_SHAPE", "fits",
@@ -56,11 +54,7 @@ MARGIN_OVER_H = 8.0
 
 def peer_available() -> bool:
     """Whether ContactMechanics (requirements-peers.txt) is installed."""
-    try:
-        import ContactMechanics  # noqa: F401
-    except ImportError:
-        return False
-    return True
+    return not missing("ContactMechanics")
 
 
 def thin_layer_solution(A: float, B: float, G: float, h: float, delta: float) -> dict:
@@ -181,6 +175,7 @@ def run_case(e1: float, h_over_b: float, level: int, margin_over_h: float = MARG
     Pixels ``dx = min(h/4, b/32) / 2^level``; the cell holds the thin-layer ellipse with a margin of
     ``margin_over_h`` h on every side. Returns a row of the stored table.
     """
+    require("ContactMechanics", "cartilage.studies.thin_layer.run_case")
     import ContactMechanics
 
     A, G, b = 1.0, 1.0, 1.0
@@ -205,17 +200,8 @@ def run_case(e1: float, h_over_b: float, level: int, margin_over_h: float = MARG
 
 def load(folder=None):
     """The stored comparison: (rows of thin-layer.csv as dicts of floats and strings, the checks' JSON)."""
-    with open(store.path("thin-layer.csv", folder), newline="") as f:
-        rows = [{k: _number(v) for k, v in row.items()} for row in csv.DictReader(f)]
-    checks = json.loads(store.path("thin-layer-checks.json", folder).read_text())
-    return rows, checks
-
-
-def _number(text):
-    try:
-        return float(text)
-    except ValueError:
-        return text
+    rows = store.read_csv("thin-layer", "thin-layer.csv", folder, columns=("e1", "h_over_b", "force_ratio"))
+    return rows, store.read_json("thin-layer", "thin-layer-checks.json", folder)
 
 
 def fit_power_law(h_over_b, ratio, points: int = 4, correction: bool = True):
@@ -392,12 +378,8 @@ def compute(progress=print) -> tuple:
 def save(data, folder=None) -> None:
     """Write ``thin-layer.csv`` (one row per case) and ``thin-layer-checks.json``."""
     rows, checks = data
-    fields = list(dict.fromkeys(k for row in rows for k in row))
-    with open(store.path("thin-layer.csv", folder), "w", newline="") as f:
-        writer = csv.DictWriter(f, fieldnames=fields)
-        writer.writeheader()
-        writer.writerows(rows)
-    store.path("thin-layer-checks.json", folder).write_text(json.dumps(checks, indent=1) + "\n")
+    store.write_csv(store.path("thin-layer.csv", folder), rows)
+    store.write_json(store.path("thin-layer-checks.json", folder), checks)
 
 
 DATASET = store.register(store.Dataset(

@@ -21,7 +21,6 @@ with::
 
 from __future__ import annotations
 
-import json
 import warnings
 
 import numpy as np
@@ -86,23 +85,26 @@ def save(data, folder=None, settings=SETTINGS):
     for key, values in data.items():
         if key != "t":
             flat.update({f"{key}|{q}": v for q, v in values.items()})
-    np.savez_compressed(store.path("verification.npz", folder), **flat)
+    store.write_npz(store.path("verification.npz", folder), **flat)
     inputs = {"settings": settings, "cases": CASES, "loads": {k: repr(v) for k, v in LOADS.items()},
               "eps": list(EPS), "quantities": list(QUANTITIES), "command": store.command("verification"),
               "note": "errors are measured on increments over eps = 0; see cartilage/studies/verification.py"}
-    store.path("verification.json", folder).write_text(json.dumps(inputs, indent=2) + "\n")
+    store.write_json(store.path("verification.json", folder), inputs, indent=2)
 
 
 def load(folder=None):
     """Read what :func:`save` wrote: (data, inputs)."""
-    inputs = json.loads(store.path("verification.json", folder).read_text())
-    with np.load(store.path("verification.npz", folder)) as flat:
-        data = {"t": flat["t"]}
-        for key in flat.files:
-            if key == "t":
-                continue
-            run_key, quantity = key.rsplit("|", 1)
-            data.setdefault(run_key, {})[quantity] = flat[key]
+    inputs = store.read_json("verification", "verification.json", folder, keys=("settings", "cases", "eps"))
+    flat = store.read_npz("verification", "verification.npz", folder, keys=("t",))
+    runs = [key for key in flat if key != "t"]
+    if not runs or any(key.count("|") != 3 for key in runs):
+        raise store.StoredDataError(store.path("verification.npz", folder), "verification",
+                                    "its arrays are not named case|load|eps|quantity: it is another data set's file "
+                                    "or of an older format")
+    data = {"t": flat["t"]}
+    for key in runs:
+        run_key, quantity = key.rsplit("|", 1)
+        data.setdefault(run_key, {})[quantity] = flat[key]
     return data, inputs
 
 

@@ -23,7 +23,6 @@ follows from b0.
 
 from __future__ import annotations
 
-import json
 import warnings
 
 import numpy as np
@@ -254,17 +253,16 @@ def save_first_order(tables: dict, folder=None) -> None:
     # single precision, as the browser gets them (the views are drawings; the tests allow for it)
     arrays = {k: (v.astype(np.float32) if v.dtype == np.float64 and v.size > 1000 else v)
               for k, v in tables.items() if isinstance(v, np.ndarray)}
-    np.savez_compressed(store.path(f"{_FIRST_ORDER_FILE}.npz", folder), **arrays)
+    store.write_npz(store.path(f"{_FIRST_ORDER_FILE}.npz", folder), **arrays)
     meta = {"command": store.command(_FIRST_ORDER_FILE), "settings": tables["settings"], "messages": tables["messages"],
             "model": "ContactModel(e1, e2, mu, chi, eps), StepLoad(F); cartilage.first_order.solve (marching)"}
-    store.path(f"{_FIRST_ORDER_FILE}.json", folder).write_text(json.dumps(meta, indent=1) + "\n")
+    store.write_json(store.path(f"{_FIRST_ORDER_FILE}.json", folder), meta)
 
 
 def load_first_order(folder=None) -> dict:
     """The stored first-order views (see :func:`save_first_order`)."""
-    with np.load(store.path(f"{_FIRST_ORDER_FILE}.npz", folder)) as data:
-        tables = {k: data[k] for k in data.files}
-    meta = json.loads(store.path(f"{_FIRST_ORDER_FILE}.json", folder).read_text())
+    tables = store.read_npz(_FIRST_ORDER_FILE, f"{_FIRST_ORDER_FILE}.npz", folder, keys=("status",))
+    meta = store.read_json(_FIRST_ORDER_FILE, f"{_FIRST_ORDER_FILE}.json", folder, keys=("messages", "settings"))
     return tables | {"messages": meta["messages"], "settings": meta["settings"]}
 
 

@@ -29,8 +29,6 @@ tau = h^2/(H_A k).
 
 from __future__ import annotations
 
-import csv
-import json
 import math
 import time
 import warnings
@@ -38,6 +36,7 @@ import warnings
 import numpy as np
 
 from ... import store
+from .. import missing
 from . import exact
 
 __all__ = ["available", "CREEP_TIMES", "RAMP_TIME", "H_OVER_A", "CONTACT_TIMES", "validation", "convergence",
@@ -73,11 +72,8 @@ SEALED = {"drain_top": False}
 
 def available() -> str:
     """"" when NGSolve can be imported, otherwise what to install."""
-    try:
-        import ngsolve  # noqa: F401
-    except ImportError:
-        return "NGSolve is not installed: pip install -r requirements-fe.txt (make fe-data does it)"
-    return ""
+    reason = missing("ngsolve")
+    return reason and f"{reason} (make fe-data does it)"
 
 
 def validation(nz=None, steps=None, scheme=None, first=None) -> list:
@@ -266,39 +262,17 @@ def compute(progress=print):
     return rows, contact, checks
 
 
-def write_rows(name, rows, folder=None) -> None:
-    """A stored table: ``rows`` (dicts) as the CSV file ``name`` of the data folder, their keys' union as columns."""
-    fields = list(dict.fromkeys(k for row in rows for k in row))
-    with open(store.path(name, folder), "w", newline="") as f:
-        writer = csv.DictWriter(f, fieldnames=fields)
-        writer.writeheader()
-        writer.writerows(rows)
-
-
-def _number(text):
-    try:
-        return float(text)
-    except ValueError:
-        return text
-
-
-def read_rows(name, folder=None) -> list:
-    """The rows of a stored CSV table, numbers as floats."""
-    with open(store.path(name, folder), newline="") as f:
-        return [{k: _number(v) for k, v in row.items()} for row in csv.DictReader(f)]
-
-
 def save(data, folder=None) -> None:
     rows, contact, checks = data
-    write_rows(FILES[0], rows, folder)
-    write_rows(FILES[1], contact, folder)
-    store.path(FILES[2], folder).write_text(json.dumps(checks, indent=1, default=float) + "\n")
+    store.write_csv(store.path(FILES[0], folder), rows)
+    store.write_csv(store.path(FILES[1], folder), contact)
+    store.write_json(store.path(FILES[2], folder), checks, default=float)
 
 
 def load(folder=None):
     """(validation rows, contact rows, checks)."""
-    checks = json.loads(store.path(FILES[2], folder).read_text())
-    return read_rows(FILES[0], folder), read_rows(FILES[1], folder), checks
+    checks = store.read_json("biphasic", FILES[2], folder)
+    return store.read_csv("biphasic", FILES[0], folder), store.read_csv("biphasic", FILES[1], folder), checks
 
 
 DATASET = store.register(store.Dataset(

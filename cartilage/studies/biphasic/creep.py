@@ -13,7 +13,6 @@ T_c = 1/chi with the library's chi = m (h1 k1 + h2 k2).
 
 from __future__ import annotations
 
-import json
 import math
 import time
 import warnings
@@ -199,18 +198,15 @@ def compute(progress=print, only=None):
 
 
 def save(data, folder=None) -> None:
-    from . import write_rows
-
     rows, records = data
-    write_rows(FILES[0], rows, folder)
-    store.path(FILES[1], folder).write_text(json.dumps(records, indent=1, default=float) + "\n")
+    store.write_csv(store.path(FILES[0], folder), rows)
+    store.write_json(store.path(FILES[1], folder), records, default=float)
 
 
 def load(folder=None):
     """(rows, records)."""
-    from . import read_rows
-
-    return read_rows(FILES[0], folder), json.loads(store.path(FILES[1], folder).read_text())
+    return (store.read_csv("biphasic-cases", FILES[0], folder),
+            store.read_json("biphasic-cases", FILES[1], folder, keys=("runs",)))
 
 
 def _available():

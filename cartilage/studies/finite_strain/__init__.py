@@ -27,9 +27,7 @@ radius does not change, the approach grows by ``kappa delta / (4 A h)`` and the 
 
 from __future__ import annotations
 
-import csv
 import functools
-import json
 import math
 import time
 
@@ -37,7 +35,7 @@ import numpy as np
 
 from ... import store
 from ...errors import ConvergenceError
-from .. import thin_layer
+from .. import missing, thin_layer
 
 __all__ = ["CASES", "H_OVER_A", "STRAINS", "SWEEP", "MODELS", "LEVEL", "PENALTY", "VARIANTS", "available",
            "thickness", "run_case", "equal_force", "predicted_change", "changes", "compute", "save", "load",
@@ -71,11 +69,8 @@ FILES = ("finite-strain.csv", "finite-strain-checks.json")
 
 def available() -> str:
     """"" when NGSolve can be imported, otherwise what to install."""
-    try:
-        import ngsolve  # noqa: F401
-    except ImportError:
-        return "NGSolve is not installed: pip install -r requirements-fe.txt (make fe-data does it)"
-    return ""
+    reason = missing("ngsolve")
+    return reason and f"{reason} (make fe-data does it)"
 
 
 def thickness(h_over_a: float, strain: float, R: float = 1.0) -> float:
@@ -386,19 +381,8 @@ def compute(progress=print):
 
 def save(data, folder=None) -> None:
     rows, result = data
-    fields = list(dict.fromkeys(k for row in rows for k in row))
-    with open(store.path(FILES[0], folder), "w", newline="") as f:
-        writer = csv.DictWriter(f, fieldnames=fields)
-        writer.writeheader()
-        writer.writerows(rows)
-    store.path(FILES[1], folder).write_text(json.dumps(result, indent=1) + "\n")
-
-
-def _number(text):
-    try:
-        return float(text)
-    except ValueError:
-        return text
+    store.write_csv(store.path(FILES[0], folder), rows)
+    store.write_json(store.path(FILES[1], folder), result)
 
 
 def failures(rows) -> list:
@@ -408,9 +392,8 @@ def failures(rows) -> list:
 
 def load(folder=None):
     """The stored rows (dicts) and the checks' JSON."""
-    with open(store.path(FILES[0], folder), newline="") as f:
-        rows = [{k: _number(v) for k, v in row.items()} for row in csv.DictReader(f)]
-    return rows, json.loads(store.path(FILES[1], folder).read_text())
+    return (store.read_csv("finite-strain", FILES[0], folder, columns=("case", "model", "strain")),
+            store.read_json("finite-strain", FILES[1], folder))
 
 
 DATASET = store.register(store.Dataset(
