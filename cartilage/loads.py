@@ -20,12 +20,15 @@ import numpy as np
 from . import inputs
 from .model import parameter
 
-__all__ = ["PiecewiseLinearLoad", "StepLoad", "RampLoad", "TabulatedLoad", "MAX_LOAD", "MIN_LOAD"]
+__all__ = ["PiecewiseLinearLoad", "StepLoad", "RampLoad", "TabulatedLoad", "MAX_LOAD", "MIN_LOAD", "END_TOLERANCE"]
 
 #: forces, rates and tail slopes are at most this, so that K F stays finite for every valid chi and t
 MAX_LOAD = 1e100
 #: and positive ones at least this: far below it K F is subnormal and loses its significant digits
 MIN_LOAD = 1e-100
+#: a time this far (relative) beyond a tabulated load's last node is that node: the round-off of a sum of the
+#: steps (``np.cumsum``; 1e6 steps leave about 1e-10), not a request beyond the table
+END_TOLERANCE = 1e-9
 
 
 class PiecewiseLinearLoad:
@@ -72,6 +75,9 @@ class PiecewiseLinearLoad:
         if tail_slope is not None:
             tail_slope = inputs.in_range("tail_slope", tail_slope, 0.0, MAX_LOAD,
                                          f"in [0, {MAX_LOAD:g}] (a non-decreasing load)")
+        # the nodes cannot be changed in place: a load is shared (cartilage.cases) and its integrals are cached below
+        t.setflags(write=False)
+        F.setflags(write=False)
         self.t_nodes = t
         self.F_nodes = F
         self.tail_slope = tail_slope
@@ -79,6 +85,14 @@ class PiecewiseLinearLoad:
         self._slopes = np.append(np.diff(F) / steps, 0.0 if tail_slope is None else tail_slope)
         # int_0^{t_i} F, exact for the piecewise-linear F
         self._int_nodes = np.concatenate(([0.0], np.cumsum(0.5 * steps * (F[:-1] + F[1:]))))
+        self._slopes.setflags(write=False)
+        self._int_nodes.setflags(write=False)
+        self._frozen = True
+
+    def __setattr__(self, name, value):
+        if getattr(self, "_frozen", False):
+            raise AttributeError(f"a load cannot be changed once made ({type(self).__name__}.{name}): make a new one")
+        super().__setattr__(name, value)
 
     @property
     def onset(self) -> float:
@@ -101,9 +115,11 @@ class PiecewiseLinearLoad:
         if t.size and t.min() < 0:
             inputs.require(False, "t", float(t.min()), "finite and >= 0 (load times)")
         if np.any(t > self.t_end):
-            raise ValueError(
-                f"t = {float(np.max(t))!r} is beyond the end of the tabulated load (t <= {self.t_end!r})"
-            )
+            if np.max(t) > self.t_end * (1.0 + END_TOLERANCE):
+                raise ValueError(
+                    f"t = {float(np.max(t))!r} is beyond the end of the tabulated load (t <= {self.t_end!r})"
+                )
+            t = np.minimum(t, self.t_end)  # within round-off of the last node
         i = np.clip(np.searchsorted(self.t_nodes, t, side="right") - 1, 0, self.t_nodes.size - 1)
         return t, i, t - self.t_nodes[i]
 

@@ -15,9 +15,15 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import numpy as np
+
 from . import inputs
 
 __all__ = ["ContactModel", "LIMITS", "parameter"]
+
+#: an e1 up to this is 1 (the axisymmetric case): sqrt(B/A) for B = A computed in floating point, two units in the
+#: last place
+E1_ROUND_OFF = 1.0 + 4.0 * np.finfo(float).eps
 
 #: the valid ranges (closed unless marked open): outside them double-precision arithmetic, not the model,
 #: would decide the answer (e1 -> 0 makes the zone a slit; mu and chi span 24 decades here)
@@ -75,7 +81,10 @@ class ContactModel:
 
     def __post_init__(self) -> None:
         for name in LIMITS:
-            object.__setattr__(self, name, parameter(name, getattr(self, name)))
+            value = getattr(self, name)
+            if name == "e1" and isinstance(value, float | np.floating) and 1.0 < value <= E1_ROUND_OFF:
+                value = 1.0  # sqrt(B/A) of a sphere can come out a unit in the last place above 1
+            object.__setattr__(self, name, parameter(name, value))
 
     def Psi1(self, x1, x2):
         """Initial gap ``Psi_1 = x1^2 + e1^2 x2^2`` (``Psi_Eq``)."""

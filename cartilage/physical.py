@@ -44,12 +44,13 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import first_order, inputs, reference, relations, zero_order
-from .loads import PiecewiseLinearLoad
+from .loads import END_TOLERANCE, PiecewiseLinearLoad
 from .model import ContactModel
 
 __all__ = ["Layer", "Joint", "Scales", "PhysicalSolution", "solve", "TANGENTIAL_SIGN", "KINEMATICS",
            "DEFAULT_KINEMATICS", "UnitWarning",
-           "ValidityWarning", "Limit", "LIMITS", "Finding", "validity", "PLAUSIBLE"]
+           "ValidityWarning", "Limit", "LIMITS", "Finding", "validity", "PLAUSIBLE", "FLAT_RADIUS",
+           "RADIUS_OVER_THICKNESS"]
 
 #: the sign s of the tangential term in EqForPress for horizontal surface displacements (derived: +1; printed: -1)
 TANGENTIAL_SIGN = +1.0
@@ -84,25 +85,40 @@ class ValidityWarning(UserWarning):
     """A physical solution outside the range in which the model holds (the message says which limit, and why)."""
 
 
-#: the ranges of articular cartilage and joints (human and small animals), in SI units: (low, high, unit, typical
-#: value, other units a value may have been given in, with their factors to SI). A value outside is most likely in
-#: another unit, which :class:`UnitWarning` says. Sources: thicknesses 0.03 mm (mouse) to 6 mm (human patella),
-#: moduli 0.01-20 MPa and permeabilities 1e-17..1e-13 m^4/(N s) (the presets' sources; cartilage papers often give
-#: them in mm^4/(N s)), joint forces up to 8 body weights; each range is widened tenfold on both sides.
+#: the ranges of the joints and tissues users study, in SI units: (low, high, unit, typical value, other units a
+#: value may have been given in, with their factors to SI). A value outside is most likely in another unit, which
+#: :class:`UnitWarning` says. Each range is the span of the values below, widened tenfold on both sides:
+#:
+#: * thickness: 30-40 um (mouse knees) to 6 mm (human patella);
+#: * modulus: 500 Pa (a collagen gel's shear modulus), agarose and PEG gels (kPa) and cartilage's 0.01-20 MPa;
+#: * permeability: 1e-17 to 1e-13 m^4/(N s) for cartilage (often given in mm^4/(N s)), 1e-10 for a fibrin gel;
+#: * radius: 0.5-0.9 mm (mouse femoral condyles and tibial plateaus) to about 0.1 m (the flattest human surfaces);
+#:   a radius of :data:`FLAT_RADIUS` or more is a flat bone (as ``math.inf`` is), not a unit mistake;
+#: * force: joint forces up to 8 body weights.
+#:
+#: The small animals and gels are the cases of the issue-25 audit (``tests/test_physical.py`` runs them); cartilage
+#: and the joints are the presets' sources (``cartilage/studies/presets.py``).
 PLAUSIBLE = {
-    "thickness": (1e-5, 1e-1, "m", 2e-3, (("mm", 1e-3), ("um", 1e-6))),
-    "modulus": (1e3, 1e9, "Pa", 5e5, (("MPa", 1e6), ("kPa", 1e3))),
-    "permeability": (1e-19, 1e-11, "m^4/(N s)", 1e-15, (("mm^4/(N s)", 1e-12), ("units of 1e-15 m^4/(N s)", 1e-15))),
-    "radius": (1e-3, 1e2, "m", 3e-2, (("mm", 1e-3),)),
+    "thickness": (3e-6, 1e-1, "m", 2e-3, (("mm", 1e-3), ("um", 1e-6))),
+    "modulus": (1e1, 1e9, "Pa", 5e5, (("MPa", 1e6), ("kPa", 1e3))),
+    "permeability": (1e-18, 1e-9, "m^4/(N s)", 1e-15, (("mm^4/(N s)", 1e-12), ("units of 1e-15 m^4/(N s)", 1e-15))),
+    "radius": (5e-5, 1.0, "m", 3e-2, (("mm", 1e-3),)),
     "force": (1e-4, 1e5, "N", 7e2, (("kN", 1e3),)),
 }
+#: a bone's radius over its layer's thickness, at most: the flattest surfaces of human joints (R about 0.1 m) over
+#: their thinnest layers (about 0.5 mm) give 200, mouse knees 15-30; tenfold that. A radius beyond it (and below
+#: :data:`FLAT_RADIUS`) is most likely in mm where the thickness is in m (:class:`UnitWarning`)
+RADIUS_OVER_THICKNESS = 2000.0
+#: a bone radius (m) from which on a bone counts as flat: ten thousand times the largest joint's; its gap 1/(2R) is
+#: below 1e-6 of a knee's. Such a radius is taken as given (the gap it implies), with no unit warning
+FLAT_RADIUS = 1e3
 
 
 def _plausible(name, value, kind):
     """Warn (UnitWarning) when a value lies outside :data:`PLAUSIBLE`: its name, value, unit and the likely unit."""
     low, high, unit, typical, others = PLAUSIBLE[kind]
     size = abs(value)
-    if size == 0 or size == math.inf or low <= size <= high:
+    if size == 0 or size == math.inf or low <= size <= high or (kind == "radius" and size >= FLAT_RADIUS):
         return
     # the other unit that brings the value nearest to a typical one, among those that bring it into the range
     fits = [(abs(math.log(size * factor / typical)), other, value * factor) for other, factor in others
@@ -299,6 +315,14 @@ class Joint:
         if all(layer.rigid_layer for layer in self.layers):
             raise ValueError("both layers are rigid (shear_modulus = inf): at least one layer must deform for the "
                              "bones to approach each other")
+        for n, (layer, pair) in enumerate(zip(self.layers, checked, strict=True), start=1):
+            for j, R in enumerate(pair, start=1):
+                ratio = abs(R) / layer.thickness
+                if not layer.rigid_layer and RADIUS_OVER_THICKNESS < ratio and abs(R) < FLAT_RADIUS:
+                    warnings.warn(f"R{j}^({n}) = {R:g} m is {ratio:.3g} times the thickness {layer.thickness:g} m of "
+                                  f"the layer on bone {n}, more than the {RADIUS_OVER_THICKNESS:g} of any joint: if "
+                                  f"it is in mm, give {R * 1e-3:.3g} m (a flat bone: R >= {FLAT_RADIUS:g} m or "
+                                  f"math.inf)", UnitWarning, stacklevel=3)
         object.__setattr__(self, "layers", tuple(self.layers))
         object.__setattr__(self, "radii", tuple(checked))
         A, B = (relations.gap_coefficient(checked[0][j], checked[1][j]) for j in (0, 1))
@@ -391,14 +415,17 @@ class Joint:
         return -sign * self.tangential_coefficients[0] / self.A, self.e2
 
     def scales(self, force: float) -> Scales:
-        """Units of the dimensionless model for a reference force (N): L = (F/mu)^(1/6), F/L^2, 1/chi."""
+        """Units of the dimensionless model for a reference force (N, > 0 and finite): L = (F/mu)^(1/6), F/L^2,
+        1/chi."""
+        force = _force(force)
         L = (force / self.mu) ** (1.0 / 6.0)
         return Scales(length=L, pressure=force / L**2, time=1.0 / self.chi if self.chi > 0 else 1.0, force=force)
 
     def eps_hat(self, force: float, kinematics: str = "horizontal") -> float:
         """The dimensionless weight of the tangential term, ``eps mu^(2/3) F^(1/3)``, for a reading
-        (:data:`KINEMATICS`; by default the horizontal one, whose size is the printed one's)."""
-        return self.tangential_term(kinematics)[0] * self.mu ** (2.0 / 3.0) * force ** (1.0 / 3.0)
+        (:data:`KINEMATICS`; by default the horizontal one, whose size is the printed one's). ``force`` in N, > 0
+        and finite."""
+        return self.tangential_term(kinematics)[0] * self.mu ** (2.0 / 3.0) * _force(force) ** (1.0 / 3.0)
 
     def model(self, load: PiecewiseLinearLoad, tangential: bool = True, kinematics: str = DEFAULT_KINEMATICS):
         """The dimensionless ``ContactModel`` and the ``Scales`` that map it back, for a load in newtons.
@@ -423,6 +450,11 @@ class Joint:
                              f"of the paper's form eps grad Psi_2 . grad P with Psi_2 = x1^2 + e2^2 x2^2 in the "
                              f"{kinematics!r} reading; use kinematics='consistent' or 'none', or order=0")
         return ContactModel(self.e1, e2, 1.0, chi, self.eps_hat(force, kinematics)), sc
+
+
+def _force(force) -> float:
+    """A force in newtons: a real number > 0 and finite."""
+    return inputs.in_range("force", force, 0.0, valid="> 0 and finite (N)", open_low=True)
 
 
 def reference_force(load: PiecewiseLinearLoad) -> float:
@@ -487,10 +519,15 @@ class Finding:
 def ratios(joint: Joint, t, semi_axes, strain) -> dict:
     """The quantities that :data:`LIMITS` bound, at every time: arrays keyed by the limits' names.
 
-    ``semi_axes`` (m) along the model's x1 and x2, ``strain`` approach / (h1 + h2). H_A is a layer's
-    :attr:`Layer.drainage_modulus` (2 mu_s when only the shear modulus is known).
+    ``semi_axes`` (m) along the model's x1 and x2, one row per time, ``strain`` approach / (h1 + h2), one per time.
+    H_A is a layer's :attr:`Layer.drainage_modulus` (2 mu_s when only the shear modulus is known).
     """
-    semi_axes = np.asarray(semi_axes, dtype=float)
+    t = inputs.times(t)
+    semi_axes = inputs.non_negative("semi_axes", semi_axes)
+    strain = inputs.real_array("strain", strain)
+    if semi_axes.shape != (t.size, 2) or strain.shape != t.shape:
+        raise ValueError(f"semi_axes must have one row (b1, b2) per time and strain one value per time: t has "
+                         f"{t.size} times, semi_axes the shape {semi_axes.shape}, strain {strain.shape}")
     zone_radius = np.zeros(len(t))
     for n in (0, 1):
         for j in (0, 1):
@@ -589,6 +626,9 @@ def solve(joint: Joint, load: PiecewiseLinearLoad, t, order=0, steps: int = 400,
     model, sc = joint.model(load, tangential=order != 0, kinematics=kinematics)
     _plausible("the load's largest force F", sc.force, "force")
     t = inputs.times(t)
+    if t[-1] > load.t_end * (1.0 + END_TOLERANCE):
+        raise ValueError(f"t = {t[-1]:g} s is beyond the end of the tabulated load, {load.t_end:g} s: ask for times "
+                         f"up to {load.t_end:g} s, or tabulate the load further")
     if joint.chi * t[-1] > inputs.MAX_CHI_T:
         raise ValueError(
             f"t = {t[-1]:g} s is beyond the model's reach for this joint: chi t = {joint.chi * t[-1]:.3g} exceeds "
@@ -601,7 +641,7 @@ def solve(joint: Joint, load: PiecewiseLinearLoad, t, order=0, steps: int = 400,
     else:
         grid, keep = _grid(tau, scaled, steps)
         sol = (_first_order(joint, model, sc, scaled, grid) if order == 1
-               else reference.solve(model, scaled, grid, nodes=nodes))
+               else _reference(model, sc, scaled, grid, nodes))
     # every solution offers the same quantities (cartilage.solution), on its own grid
     axes, delta, peak, area = sol.semi_axes()[keep], sol.delta[keep], sol.peak[keep], sol.area[keep]
     approach = joint.A * sc.length**2 * np.asarray(delta)
@@ -617,10 +657,32 @@ def solve(joint: Joint, load: PiecewiseLinearLoad, t, order=0, steps: int = 400,
                             kinematics=kinematics)
 
 
+def _in_seconds(text: str, sc: Scales) -> str:
+    """A solver's message with its times ("t = 0.5", in units of the creep time 1/chi) said in seconds."""
+    return re.sub(r"t = ([-+.\deE]+)", lambda m: f"t = {float(m.group(1)) * sc.time:.3g} s", text)
+
+
+def _reference(model, sc, load, grid, nodes):
+    """reference.solve, with the times of its warnings and failures in seconds."""
+    try:
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always", reference.CoarseGridWarning)
+            sol = reference.solve(model, load, grid, nodes=nodes)
+    except (reference.DomainError, reference.ConvergenceError) as error:
+        error.args = (_in_seconds(str(error), sc),)
+        raise
+    for w in caught:
+        if issubclass(w.category, reference.CoarseGridWarning):
+            warnings.warn(_in_seconds(str(w.message), sc), w.category, stacklevel=3)
+        else:
+            warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
+    return sol
+
+
 def _first_order(joint, model, sc, load, grid):
     """first_order.solve, with its failures said in the joint's terms: eps is set by the joint, not by the caller."""
     def seconds(text):  # the dimensionless time is t / (creep time 1/chi): say it in seconds
-        return re.sub(r"t = ([-+.\deE]+)", lambda m: f"t = {float(m.group(1)) * sc.time:.3g} s", text)
+        return _in_seconds(text, sc)
 
     try:
         with warnings.catch_warnings(record=True) as caught:

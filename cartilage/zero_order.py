@@ -157,7 +157,13 @@ class ZeroOrderSolution:
     def t_star(self, x1, x2):
         """Critical time at which the zone reaches (x1, x2) (``F_t_ast``); 0 inside the initial zone, inf if never."""
         beta = float(self.beta[0])
-        return self.load.K_inverse(_kappa(self.model, beta) * self._s(x1, x2) ** 3, self.model.chi)
+        with np.errstate(over="ignore"):
+            y = _kappa(self.model, beta) * self._s(x1, x2) ** 3
+        if not np.all(np.isfinite(y)):
+            raise ValueError("(x1, x2) lies so far from the zone (x1^2 + beta0^2 x2^2 up to "
+                             f"{float(np.max(self._s(x1, x2))):.3g}) that its critical time overflows double precision; "
+                             "the model reaches only chi t <= 1e12")
+        return self.load.K_inverse(y, self.model.chi)
 
     def in_zone(self, x1, x2, t=None):
         """Whether (x1, x2) lies inside omega_0(t) (``contact_0``, strictly), shape ``(len(t),) + points``.

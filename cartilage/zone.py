@@ -74,7 +74,7 @@ def at(when) -> str:
 
 def _root(g, when):
     disc = 1.0 - 4.0 * g
-    if disc.min() <= 0:
+    if disc.size and disc.min() <= 0:  # (no direction, no points: nothing is unbounded)
         raise ValidityError(
             f"the first-order contact zone is unbounded{at(when)}: along some direction the tangential correction "
             f"closes the gap faster than the curvature of the surfaces opens it, so the zone has no edge there (the "

@@ -303,7 +303,7 @@ def test_each_limit_is_found_with_its_value_computed_independently():
 def test_a_joint_inside_every_limit_has_no_finding():
     """Thin layers on flat-ish bones under a small load: no finding, no warning."""
     layer = Layer(thickness=0.5e-3, shear_modulus=1e6, permeability=1e-15)
-    joint = Joint(layers=(layer, layer), radii=((0.2, 0.3), (1.0, 2.0)))
+    joint = Joint(layers=(layer, layer), radii=((0.2, 0.3), (0.5, 0.9)))
     res, caught = _solve_quietly(joint, StepLoad(100.0), [0.0, 60.0])
     assert res.validity == () and not caught
     ratios = physical.ratios(joint, res.t, res.semi_axes, res.strain)

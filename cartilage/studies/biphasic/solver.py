@@ -44,6 +44,12 @@ from __future__ import annotations
 import math
 
 import numpy as np
+
+from .. import require
+
+require("ngsolve", __name__)
+
+# ruff: noqa: E402 (NGSolve is imported once it is known to be there)
 from netgen.csg import Pnt
 from netgen.meshing import Element1D, Element2D, FaceDescriptor, MeshPoint
 from netgen.meshing import Mesh as NetgenMesh

@@ -30,6 +30,12 @@ from __future__ import annotations
 import math
 
 import numpy as np
+
+from .. import require
+
+require("ngsolve", __name__)
+
+# ruff: noqa: E402 (NGSolve is imported once it is known to be there)
 from ngsolve import (
     BND,
     CF,

@@ -37,6 +37,12 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+
+from .. import require
+
+require("ngsolve", __name__)
+
+# ruff: noqa: E402 (NGSolve is imported once it is known to be there)
 from netgen.csg import Pnt
 from netgen.meshing import Element1D, Element2D, FaceDescriptor, MeshPoint
 from netgen.meshing import Mesh as NetgenMesh
