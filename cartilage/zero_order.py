@@ -161,8 +161,8 @@ class ZeroOrderSolution:
             y = _kappa(self.model, beta) * self._s(x1, x2) ** 3
         if not np.all(np.isfinite(y)):
             raise ValueError("(x1, x2) lies so far from the zone (x1^2 + beta0^2 x2^2 up to "
-                             f"{float(np.max(self._s(x1, x2))):.3g}) that its critical time overflows double precision; "
-                             "the model reaches only chi t <= 1e12")
+                             f"{float(np.max(self._s(x1, x2))):.3g}) that its critical time overflows double "
+                             "precision; the model reaches only chi t <= 1e12")
         return self.load.K_inverse(y, self.model.chi)
 
     def in_zone(self, x1, x2, t=None):

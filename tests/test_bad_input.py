@@ -301,3 +301,20 @@ def test_valid_input_is_accepted(call):
 
 def test_the_table_is_large_enough():
     assert len(BAD) >= 60
+
+
+DUPLICATED = [0.0, 1.0, 1.0, 2.0]
+
+
+@pytest.mark.parametrize("solve", [
+    lambda t: zero_order.solve(cases.DEFAULT, StepLoad(1.0), t),
+    lambda t: first_order.solve(cases.FIRST_ORDER, StepLoad(1.0), t),
+    lambda t: reference.solve(cases.DEFAULT, StepLoad(1.0), t, nodes=8),
+    lambda t: physical.solve(physical.Joint(
+        layers=(physical.Layer(thickness=2e-3, shear_modulus=5e5, permeability=1e-15),) * 2,
+        radii=((0.03, 0.05), (0.04, 0.06))), StepLoad(500.0), t),
+], ids=["zero order", "first order", "reference", "physical"])
+def test_a_time_given_twice_is_refused(solve):
+    """t = [0, 1, 1, 2]: a repeated time is refused by name, with its index, at every entry point."""
+    with pytest.raises(ValueError, match=r"t must be strictly increasing: t\[2\] = 1.0 <= t\[1\] = 1.0"):
+        solve(DUPLICATED)

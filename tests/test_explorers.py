@@ -8,6 +8,7 @@ import json
 import math
 import os
 import random
+import re
 import subprocess
 import sys
 
@@ -386,3 +387,41 @@ def test_physical_explorer_warns_in_words(change, limit):
     what = next(L.what for L in physical.LIMITS if L.name == limit)
     assert "Outside the model" in text and what in text, text
     print(limit, [f"{f.name} = {f.value:.2f}" for f in res.validity])
+
+
+@pytest.mark.skipif(NODE is None and not os.environ.get("REQUIRE_NODE"),
+                    reason="node (Node.js) is not installed: the explorer's JavaScript is not run")
+def test_the_zero_order_javascript_shows_what_zero_order_solve_computes(zero_tables, tmp_path):
+    """The zero-order explorer's callback (prelude and js/zero-order.js, as the browser runs it) at 25 seeded random
+    settings of its grid, with stand-ins for the Bokeh objects it draws into: the semi-axes it draws, the centre
+    pressure of its profile and the approach its text prints, against zero_order.solve with mu and F of the grid.
+    The tables are single precision (1e-7) and the text prints 4 digits (5e-4): bounds 1e-5 and 1e-3. A wrong formula
+    in the JavaScript (the approach with b1 for b1^2) fails here."""
+    from cartilage.site.explorers import static
+
+    g = explorers.ZERO_ORDER_GRID
+    data = {k: (v.tolist() if isinstance(v, np.ndarray) else v) for k, v in static.zero_order_data(zero_tables).items()}
+    rng = np.random.default_rng(2512)
+    settings = [(float(rng.choice(g["e1"])), float(rng.choice(g["chi"])), int(rng.integers(len(g["load"]))),
+                 float(rng.choice(g["t"][1:]))) for _ in range(25)]
+    script = [f"const T = {json.dumps(data)};", "const palette = new Array(16).fill('#000');", "const out = [];"]
+    for e1, chi, load, t in settings:
+        controls = {"e1": {"value": e1}, "chi": {"value": chi}, "t": {"value": t}, "load": {"active": load}}
+        script.append("{ const zone = {}, zone0 = {}, prof = {}, map = {}, mapper = {}, frame = {}, div = {text: ''};"
+                      " const prange = {x: {}, y: {}};"
+                      f" const controls = new Map(Object.entries({json.dumps(controls)}));"
+                      f" (function () {{ {static._js('prelude')} {static._js('zero-order')} }})();"
+                      " out.push({b: Math.max(...zone.data.x), b2: Math.max(...zone.data.y), p: prof.data.p,"
+                      " text: div.text}); }")
+    script.append("console.log(JSON.stringify(out));")
+    (tmp_path / "zero-order.js").write_text("\n".join(script))  # the tables are too long for a command line
+    shown = json.loads(subprocess.run([NODE, str(tmp_path / "zero-order.js")], capture_output=True, text=True,
+                                      check=True).stdout)
+    for (e1, chi, load, t), js in zip(settings, shown, strict=True):
+        history = StepLoad(1.0) if g["load"][load] == "step" else RampLoad(0.5, t_hold=2.0)  # the grid's two loads
+        sol = zero_order.solve(ContactModel(e1, 0.8, g["mu"], chi), history, [t])
+        b, beta = sol.b[0], float(sol.beta[0])
+        approach = float(re.search(r"approach δ⁽⁰⁾ = ([0-9.e+-]+);", js["text"]).group(1))
+        assert abs(js["b"] / b - 1) < 1e-5 and abs(js["b2"] / (b / beta) - 1) < 1e-5, (e1, chi, load, t)
+        assert abs(max(js["p"]) / float(sol.pressure(0.0, 0.0)[0]) - 1) < 1e-5, (e1, chi, load, t)
+        assert abs(approach / sol.delta[0] - 1) < 1e-3, (e1, chi, load, t, approach, sol.delta[0])

@@ -160,3 +160,23 @@ def test_elastic_limit_chi_zero_holds_the_solution_under_a_held_load():
         np.testing.assert_allclose(values, values[0], rtol=1e-9, atol=1e-12)
     held = first_order.solve(m, TabulatedLoad([0, 1, 2], [0.0, 1.0, 1.0]), np.linspace(0, 2, 21))
     np.testing.assert_allclose(held.delta[10:], sol.delta[0], rtol=1e-9)  # measured 3.6e-11
+
+
+@pytest.mark.parametrize("load", [StepLoad(1.0), RampLoad(0.5, t_hold=2.0)], ids=["step", "ramp"])
+def test_a_graded_time_grid_gives_the_fine_grid_solution(load):
+    """The grids users get (``physical.solve`` merges a uniform grid with the requested times and the load's
+    breakpoints) are graded and irregular: 105 times, geometric near 0 and 40 seeded random ones. On them the march
+    uses a different weight at every step, where a uniform grid uses one; the approach and semi-axis at 0.5, 1, 2, 5
+    and 10 agree with a uniform grid of 4001 steps (its error 1e-8, second order) to 3.2e-6 (step) and 1.5e-5 (ramp),
+    measured; bound 2e-4. An off-by-one in the march's weights (w0[n - 2] for w0[n - 1]) fails here: it changes the
+    approach by 1e-3 on such grids or makes the march break down, and cannot be seen on a uniform grid."""
+    rng = np.random.default_rng(25)
+    common = np.array([0.5, 1.0, 2.0, 5.0, 10.0])
+    graded = np.unique(np.concatenate((10.0 * np.expm1(np.linspace(0, 3, 61)) / np.expm1(3), rng.uniform(0, 10, 40),
+                                       common)))
+    fine = np.unique(np.concatenate((np.linspace(0, 10, 4001), common)))
+    a = first_order.solve(cases.FIRST_ORDER, load, graded)
+    b = first_order.solve(cases.FIRST_ORDER, load, fine)
+    ia, ib = np.searchsorted(graded, common), np.searchsorted(fine, common)
+    assert np.max(np.abs(a.delta[ia] / b.delta[ib] - 1)) < 2e-4
+    assert np.max(np.abs(a.b[ia] / b.b[ib] - 1)) < 2e-4

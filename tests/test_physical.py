@@ -6,6 +6,7 @@ as the general formula with one rigid flat layer; the axisymmetric limit; the pr
 """
 
 import math
+import re
 
 import mpmath as mp
 import numpy as np
@@ -296,7 +297,15 @@ def test_each_limit_is_found_with_its_value_computed_independently():
     assert found["thickness_over_zone"].t == 0.0 and found["strain"].t == t[-1]
     messages = [str(w.message) for w in caught if w.category is physical.ValidityWarning]
     assert len(messages) == 4
-    assert any("mean strain" in m and "beyond the model's limit 0.1" in m for m in messages)
+    # the limits as numbers (a substring "limit 0.1" would also pass "limit 0.15"): strain 10 %, the formulation
+    # chapter's bound of the linear model; a zone of 0.45 bone radii; h/b 0.1; one lateral drainage time
+    said = {name: float(re.search(r"beyond the model's limit ([0-9.eE+-]+):", m).group(1))
+            for m in messages
+            for name, words in (("strain", "mean strain"), ("zone_over_radius", "radius of curvature"),
+                                ("thickness_over_zone", "h/b"), ("time_over_drainage", "drainage"))
+            if words in m}
+    assert said == {"strain": 0.10, "zone_over_radius": 0.45, "thickness_over_zone": 0.10, "time_over_drainage": 1.0}
+    assert {name: f.limit for name, f in found.items()} == said
     assert any("lateral drainage time" in m for m in messages)
 
 

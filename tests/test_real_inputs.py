@@ -2,6 +2,7 @@
 said, flat bones can be flat, a tabulated load ends where it ends, messages speak seconds, bad forces and shapes
 are refused by name, shared cases cannot be changed, and the optional peers say what to install."""
 
+import dataclasses
 import math
 import subprocess
 import sys
@@ -97,7 +98,7 @@ def test_the_shared_cases_cannot_be_changed_in_place():
         cases.STEP.F_nodes[0] = 2.0
     with pytest.raises(AttributeError, match="cannot be changed once made"):
         cases.STEP.tail_slope = 1.0
-    with pytest.raises(Exception):  # a frozen dataclass
+    with pytest.raises(dataclasses.FrozenInstanceError):
         cases.DEFAULT.mu = 3.0
     assert zero_order.solve(cases.DEFAULT, cases.STEP, [0.0]).b[0] == before
     assert abs(before - 1.296) < 5e-4  # b0(0) of the default case (the audit's value; 1.455 once F_nodes was 2)

@@ -22,7 +22,8 @@ from ... import first_order, physical, relations, symbolic
 from ..sliders import FIRST_ORDER_GRID, LOAD_NAMES, LOADS, PHYSICAL_UNITS, SLIDERS
 from .tables import PHYSICAL_LIMIT_STEPS, load_first_order, zero_order_tables, zero_order_view
 
-__all__ = ["StaticExplorer", "zero_order_static", "first_order_static", "physical_static", "physical_code"]
+__all__ = ["StaticExplorer", "zero_order_data", "zero_order_static",
+           "first_order_static", "physical_static", "physical_code"]
 
 
 @cache
@@ -169,6 +170,17 @@ def _float32(**arrays):
     return {k: np.ascontiguousarray(v, dtype=np.float32).ravel() for k, v in arrays.items()}
 
 
+def zero_order_data(T) -> dict:
+    """What the zero-order explorer's JavaScript gets as ``T``: the tables of :func:`zero_order_tables` in single
+    precision, flattened, with the largest zone and centre pressure over t (its fixed scales)."""
+    if not np.allclose(np.diff(T["rho"]), T["rho"][1] - T["rho"][0]):
+        raise ValueError("the browser's interpolation needs a uniform rho grid")
+    data = _float32(e1=T["e1"], chi=T["chi"], t=T["t"], rho=T["rho"], b1=T["b1"], P1=T["P1"], length=T["length"],
+                    beta=T["beta"], scale=T["scale"], approach=T["approach"])
+    data |= _float32(b1max=T["b1"].max(axis=2), P1max=T["P1"][..., 0].max(axis=2))  # over t: the fixed scales
+    return data | {"nload": len(T["load"]), "loads": [LOAD_NAMES[n] for n in T["load"]]}
+
+
 def zero_order_static(tables=None) -> StaticExplorer:
     """The zero-order explorer for the static book: sliders e1, chi, t and the load, over
     :func:`zero_order_tables` (computed here, about 2 s, unless given)."""
@@ -176,12 +188,7 @@ def zero_order_static(tables=None) -> StaticExplorer:
     from bokeh.palettes import Viridis256
 
     T = zero_order_tables() if tables is None else tables
-    if not np.allclose(np.diff(T["rho"]), T["rho"][1] - T["rho"][0]):
-        raise ValueError("the browser's interpolation needs a uniform rho grid")
-    data = _float32(e1=T["e1"], chi=T["chi"], t=T["t"], rho=T["rho"], b1=T["b1"], P1=T["P1"], length=T["length"],
-                    beta=T["beta"], scale=T["scale"], approach=T["approach"])
-    data |= _float32(b1max=T["b1"].max(axis=2), P1max=T["P1"][..., 0].max(axis=2))  # over t: the fixed scales
-    data |= {"nload": len(T["load"]), "loads": [LOAD_NAMES[n] for n in T["load"]]}
+    data = zero_order_data(T)
     controls = _widgets("zero-order")
     zone, zone0 = ColumnDataSource({"x": [], "y": []}), ColumnDataSource({"x": [], "y": []})
     prof = ColumnDataSource({"x1": [], "x2": [], "p": []}, name="zero-order-profile")
