@@ -176,15 +176,15 @@ class ReferenceSolution:
         reaches zero (the outermost contact node, where P is smallest, carries the largest relative
         error and is not used).
 
-        Under creep P = c d^2 + c' d^3 with a c' that is not small (where the zone has just arrived, a part
-        chi (t - t_*) / 3 of eta Q^2 is gone), so at eps = 0, t = 2 this edge leaves the area 0.9 % too large on 48
-        nodes (0.19 % on 96, 0.05 % on 160: second order). A quadratic through sqrt(P) at three inner nodes, or one
-        fitted to five or six, was tried (issue 25): 0.17 % on 48 nodes, but 0.09 % and 0.08 % on 96 and 160: the discrete
+        Under creep P = c d^2 + c' d^3 with a c' that is not small (where the zone has just arrived, a part chi (t -
+        t_*) / 3 of eta Q^2 is gone), so at eps = 0, t = 2 this edge leaves the area 0.9 % too large on 48 nodes
+        (0.19 % on 96, 0.05 % on 160: second order). A quadratic through sqrt(P) at three inner nodes, or one fitted
+        to five or six, was tried (issue 25): 0.17 % on 48 nodes, but 0.09 % and 0.08 % on 96 and 160: the discrete
         solution's own bias near the free boundary (the zone too small by about 5e-4 at t = 0 on 160 nodes, where
         sqrt(P) is exactly quadratic) no longer cancels against the line's overshoot; the identity residuals then
         stop falling beyond 80 nodes. The straight line is kept for its clean second order, which the convergence
-        checks of the identities and the verification chapters rely on: use 96 nodes or more where the area must
-        be right to 0.2 %.
+        checks of the identities and the verification chapters rely on: use 96 nodes or more where the area must be
+        right to 0.2 %.
         """
         inside = np.flatnonzero(values > 0)
         if inside.size < 4 or inside[-1] + 1 != inside.size:
