@@ -153,3 +153,16 @@ def test_a_peer_without_ngsolve_says_what_to_install(module):
     assert result.returncode == 1
     assert last == (f"ModuleNotFoundError: {module} needs an optional peer; NGSolve is not installed: pip install -r "
                     f"requirements-fe.txt"), last
+
+
+@pytest.mark.parametrize("make", [
+    lambda: __import__("cartilage.studies.biphasic", fromlist=["thin_layer"]).thin_layer(0.05, [0.0, 1.0]),
+    lambda: __import__("cartilage.studies.biphasic.creep", fromlist=["creep"]).thin_layer(
+        (0.5, 2.0, 0.5), 0.05, [0.0, 1.0]),
+], ids=["biphasic.thin_layer", "creep.thin_layer"])
+def test_the_studies_thin_layer_limit_is_not_a_unit_mistake(make):
+    """The biphasic peers' geometry is the thin-layer limit (R / h in the thousands, R of metres for h = 1 mm) on
+    purpose: the creep chapter printed the UnitWarnings of that geometry until the studies said so."""
+    out, caught = _quietly(make)
+    assert _unit_warnings(caught) == []
+    assert np.all(np.isfinite(out["delta"])) and out["delta"][1] > out["delta"][0] > 0  # creeps

@@ -143,7 +143,9 @@ def thin_layer(h_over_a: float, times_over_Tc, strain: float = CONTACT["strain"]
     R = a0**2 / (4 * strain)
     F = math.pi * a0**6 / (32 * R)
     layer = physical.Layer(thickness=h, shear_modulus=mu, permeability=k)
-    joint = physical.Joint(layers=(layer, physical.Layer.rigid()), radii=((math.inf, math.inf), (R * h, R * h)))
+    with warnings.catch_warnings():  # R / h in the thousands: the thin-layer limit on purpose, not a unit mistake
+        warnings.simplefilter("ignore", physical.UnitWarning)
+        joint = physical.Joint(layers=(layer, physical.Layer.rigid()), radii=((math.inf, math.inf), (R * h, R * h)))
     t = np.asarray(times_over_Tc, float) / joint.chi
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")  # h/b = 0.15 is beyond the model's stated limit: that is the point

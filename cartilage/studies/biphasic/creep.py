@@ -68,7 +68,11 @@ def thin_layer(layer2, h_over_a, times_over_Tc, ramp_over_Tc=0.0, strain=SETTING
     layers = (physical.Layer(thickness=_H, shear_modulus=_MU, permeability=_K),
               physical.Layer(thickness=h2 * _H, shear_modulus=mu2 * _MU, permeability=k2 * _K))
     R = z0["R"] * _H
-    joint = physical.Joint(layers=layers, radii=((1.5 * R, 1.5 * R), (3.0 * R, 3.0 * R)))
+    with warnings.catch_warnings():
+        # the FE's geometry is the thin-layer limit (R / h1 in the thousands, R of metres for h1 = 1 mm), beyond
+        # any joint on purpose: physical's unit-mistake warnings do not apply to it
+        warnings.simplefilter("ignore", physical.UnitWarning)
+        joint = physical.Joint(layers=layers, radii=((1.5 * R, 1.5 * R), (3.0 * R, 3.0 * R)))
     force = z0["F"] * _MU * _H**2
     t = np.asarray(times_over_Tc, float) / joint.chi
     load = StepLoad(force) if ramp_over_Tc == 0 else RampLoad(force * joint.chi / ramp_over_Tc,
