@@ -198,7 +198,8 @@ class FirstOrderSolution:
 
         Measured against the numerical reference of the full problem: 1.0 to 1.4 times the first order's actual
         error in the approach in twelve cases with |eps mu^(2/3)| from 0.28 to 0.7 (``tests/test_first_order.py``
-        asserts three), 0.9 to 3.1 times for the eight joint presets (``tests/test_preset_data.py``), and up to 3
+        asserts three), 0.7 to 3.2 times for the eight joint presets in the three readings of the tangential term
+        (``tests/test_preset_data.py``; 0.7, an underestimate, at |eps_hat| = 0.82), and up to 3
         times for small eps, where the actual error falls like eps^2 and the estimate like eps.
         """
         return np.abs(consistency(self)["varepsilon_1"])

@@ -392,8 +392,8 @@ class Joint:
 
     @property
     def eps(self) -> float:
-        """``eps = -s A~/A`` (m^2/Pa): the weight of the tangential term in ``EqFP_new``'s form, horizontal
-        reading (``tangential_term("horizontal")``)."""
+        """``eps = -s A~/A`` (m^2/Pa) with s = +1: the weight of the tangential term in the horizontal reading only
+        (``tangential_term("horizontal")[0]``); :meth:`tangential_term` gives it for any reading."""
         return -TANGENTIAL_SIGN * self.tangential_coefficients[0] / self.A
 
     @property
@@ -421,10 +421,9 @@ class Joint:
         L = (force / self.mu) ** (1.0 / 6.0)
         return Scales(length=L, pressure=force / L**2, time=1.0 / self.chi if self.chi > 0 else 1.0, force=force)
 
-    def eps_hat(self, force: float, kinematics: str = "horizontal") -> float:
-        """The dimensionless weight of the tangential term, ``eps mu^(2/3) F^(1/3)``, for a reading
-        (:data:`KINEMATICS`; by default the horizontal one, whose size is the printed one's). ``force`` in N, > 0
-        and finite."""
+    def eps_hat(self, force: float, kinematics: str) -> float:
+        """The dimensionless weight of the tangential term, ``eps mu^(2/3) F^(1/3)``, in a reading that the caller
+        names (:data:`KINEMATICS`; 0 in "none", :data:`DEFAULT_KINEMATICS`). ``force`` in N, > 0 and finite."""
         return self.tangential_term(kinematics)[0] * self.mu ** (2.0 / 3.0) * _force(force) ** (1.0 / 3.0)
 
     def model(self, load: PiecewiseLinearLoad, tangential: bool = True, kinematics: str = DEFAULT_KINEMATICS):

@@ -233,7 +233,7 @@ def test_physical_closed_form_equals_physical_solve():
                           ("peak_0", res.peak_pressure[0]), ("approach_0", res.approach[0]),
                           ("strain_0", res.strain[0]), ("strain_t", res.strain[1]), ("e1", g["e1"]), ("mu", g["mu"]),
                           ("chi", g["chi"]), ("creep_time", g["creep_time"]),
-                          ("eps_hat", joint.eps_hat(values["F"]))):
+                          ("eps_hat", joint.eps_hat(values["F"], "horizontal"))):
             assert mine[name] == pytest.approx(ref, rel=1e-10), name
         if g["e2"] is None:
             assert mine["e2_squared"] <= 0

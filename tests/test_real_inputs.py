@@ -78,7 +78,7 @@ def presets_knee():
 @pytest.mark.parametrize("force", [-500.0, -10.0, 0.0, math.nan, math.inf])
 def test_bad_forces_are_refused_by_name(force):
     joint = presets_knee()
-    for call in (lambda: joint.scales(force), lambda: joint.eps_hat(force)):
+    for call in (lambda: joint.scales(force), lambda: joint.eps_hat(force, "consistent")):
         with pytest.raises(ValueError, match=r"force = .* must be > 0 and finite \(N\)"):
             call()
 

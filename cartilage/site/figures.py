@@ -469,24 +469,28 @@ def preset_contacts(data=None):
 
 @_styled
 def preset_effects(data=None):
-    """How much the paper's tangential term changes each preset: the numerical reference of the paper's model
-    (derived sign) against zero order, in per cent, for the approach, the peak pressure and the contact area,
-    at the last reported time, from the stored runs."""
+    """What the paper's tangential term would change in each preset, in each of its readings with a term
+    (``presets.READINGS``): the numerical reference of the paper's model against zero order, in per cent, for the
+    approach, the peak pressure and the contact area (one panel each, stacked, so that the figure keeps its size on a
+    narrow screen), at the last reported time, from the stored runs. Zero order is the supported reading, "none"
+    (the tangential chapter): no bar."""
     data = presets.load()["presets"] if data is None else data
     names = list(data)
     quantities = [("approach", "approach $\\delta_*$"), ("peak_pressure", "peak pressure"), ("area", "contact area")]
-    fig = Figure(figsize=(9.0, 4.0), layout="constrained")
-    ax = fig.subplots()
-    width = 0.8 / len(quantities)
+    changes = {r: presets.tangential_changes(data, reading=r) for r in presets.READINGS}
+    fig = Figure(figsize=(7.0, 8.4), layout="constrained")
+    axes = fig.subplots(len(quantities), 1, sharex=True)
+    width = 0.8 / len(presets.READINGS)
     x = np.arange(len(names))
-    for q, (key, label) in enumerate(quantities):
-        change = [100 * (data[n]["orders"]["reference"][key][-1] / data[n]["orders"]["0"][key][-1] - 1) for n in names]
-        ax.bar(x + (q - 1) * width, change, width, label=label, color=f"C{q}", hatch=["", "//", ".."][q],
-               edgecolor="black", linewidth=0.5)
-    ax.axhline(0, color="black", lw=0.5)
-    ax.set_xticks(x, [n.replace(", ", "\n") for n in names])
-    ax.set(ylabel="change by the tangential term (%)")
-    ax.legend()
+    for ax, (key, label) in zip(axes, quantities, strict=True):
+        for i, reading in enumerate(presets.READINGS):
+            change = [np.nan if changes[reading][n] is None else changes[reading][n][key] for n in names]
+            ax.bar(x + (i - (len(presets.READINGS) - 1) / 2) * width, change, width, label=reading, color=f"C{i}",
+                   hatch=["", "//", ".."][i], edgecolor="black", linewidth=0.5)
+        ax.axhline(0, color="black", lw=0.8)
+        ax.set(ylabel=f"{label} (%)")
+    axes[-1].set_xticks(x, [n.replace(", ", "\n") for n in names])
+    axes[0].legend(title="reading of the paper's term", ncols=3, loc="lower center", bbox_to_anchor=(0.5, 1.0))
     return fig
 
 

@@ -1,7 +1,9 @@
 """Eight joints from the literature as physical inputs: the knee (healthy and osteoarthritic), the hip and the
 ankle, each standing (a held load) and walking (a ramp to the peak of stance). The formulation chapter tabulates
-them; their runs at orders 0, 1 and the reference are stored in ``book/data/presets.json`` (data set "presets",
-``python -m cartilage data presets``, minutes).
+them; their runs are stored in ``book/data/presets.json`` (data set "presets", ``python -m cartilage data presets``,
+minutes): order 0, the model without a tangential term (:data:`SUPPORTED`, what the tangential chapter's peer
+supports), and order 1 and the reference in each reading of the paper's tangential term (:data:`READINGS`), side by
+side.
 
 Every number comes from a source in ``book/references.bib`` (the comments name it); ``tests/test_physical.py``
 reads them back. Each preset's contact zone is checked against the limits of the model
@@ -17,10 +19,12 @@ import numpy as np
 
 from .. import first_order, store
 from ..loads import PiecewiseLinearLoad, RampLoad, StepLoad
-from ..physical import TANGENTIAL_SIGN, Joint, Layer, ValidityWarning, solve
+from ..physical import DEFAULT_KINEMATICS, KINEMATICS, TANGENTIAL_SIGN, Joint, Layer, ValidityWarning, solve
+from ..physical import reference_force as physical_reference_force
 
 __all__ = ["PRESETS", "SURFACES", "ASSUMPTIONS", "SETTINGS", "QUANTITIES", "times", "groups", "run", "compute", "save",
-           "load", "DATASET", "anatomy", "window", "thickness_ratios", "tangential_changes", "summary"]
+           "load", "DATASET", "READINGS", "SUPPORTED", "anatomy", "window", "thickness_ratios", "tangential_changes",
+           "summary"]
 
 
 def _knee(healthy: bool) -> Joint:
@@ -167,10 +171,13 @@ def window(name: str, t: float = 0.0) -> tuple:
 #: the settings of the stored runs: time steps and reference grids (fine, and coarse for an error estimate)
 SETTINGS = {"steps": 200, "nodes": 48, "coarse_nodes": 32, "standing_times": [0.0, 600.0]}
 QUANTITIES = ("semi_axes", "approach", "peak_pressure", "area", "strain")
-#: the reading of the tangential term in the stored first-order and reference runs (physical.KINEMATICS): the
-#: horizontal one, the paper's term with the sign derived for horizontal displacements (its size is the printed
-#: one's); the tangential chapter shows that the finite-strain peer supports none of the readings
-KINEMATICS = "horizontal"
+#: the readings of the paper's tangential term (physical.KINEMATICS) whose first order and reference are stored side
+#: by side, for each preset: every reading with a term. What the paper's term would do to a joint depends on the
+#: reading, even in its sign; none of them is a prediction for cartilage (:data:`SUPPORTED`).
+READINGS = tuple(k for k in KINEMATICS if k != "none")
+#: the reading the finite-strain peer supports at the elastic instant (the tangential chapter's verdict): "none", the
+#: library's default, under which the first order is the zero order; stored as the presets' zero-order runs
+SUPPORTED = DEFAULT_KINEMATICS
 FILE = "presets.json"
 
 
@@ -180,47 +187,56 @@ def times(name: str, settings=SETTINGS) -> list:
     return list(settings["standing_times"]) if isinstance(load, StepLoad) else [float(load.t_hold)]
 
 
-def groups(joint: Joint, load: PiecewiseLinearLoad) -> dict:
-    """The joint's model parameters and scales, in SI units and dimensionless (for tables)."""
-    model, sc = (joint.model(load, kinematics=KINEMATICS) if joint.e2 is not None
-                 else joint.model(load, tangential=False))
+def groups(joint: Joint, load: PiecewiseLinearLoad, kinematics: str = DEFAULT_KINEMATICS) -> dict:
+    """The joint's model parameters and scales, in SI units and dimensionless (for tables), with the tangential
+    term's weight ``eps`` (m^2/Pa) and ``eps_hat`` in the reading ``kinematics`` (None where that reading's term is
+    not of the paper's form); ``e2`` is the paper's sqrt(B~/A~) (``TildePhi_Eq``), None where B~/A~ <= 0."""
+    force = physical_reference_force(load)
+    sc = joint.scales(force)
+    eps, shape = joint.tangential_term(kinematics)
     return {"e1": joint.e1, "e2": joint.e2, "A": joint.A, "B": joint.B, "m": joint.m, "mu": joint.mu,
-            "chi": joint.chi, "chi_printed": joint.chi_printed, "creep_time": 1.0 / joint.chi, "eps": joint.eps,
-            "eps_hat": model.eps, "length": sc.length, "pressure": sc.pressure, "swapped": joint.swapped,
+            "chi": joint.chi, "chi_printed": joint.chi_printed, "creep_time": 1.0 / joint.chi, "kinematics": kinematics,
+            "eps": eps, "eps_hat": joint.eps_hat(force, kinematics) if shape is not None else None,
+            "length": sc.length, "pressure": sc.pressure, "swapped": joint.swapped,
             "thickness": [layer.thickness for layer in joint.layers]}
 
 
-def run(name: str, settings=SETTINGS, orders=("0", "1", "reference", "reference_coarse")) -> dict:
-    """Orders 0, 1 and the reference (fine and coarse grid) for one preset at its reported times.
+def run(name: str, settings=SETTINGS, orders=("0", "1", "reference", "reference_coarse"), readings=READINGS) -> dict:
+    """Order 0 (the model without a tangential term, :data:`SUPPORTED`) and, in each of ``readings``, order 1 and
+    the reference (fine and coarse grid) for one preset at its reported times: ``out["orders"]["0"]`` and
+    ``out["readings"][reading][order]``, and the tangential term's weights ``out["tangential"][reading]``.
 
     Each order records its quantities (SI units), the limits of the model it exceeds (``validity``: name, ratio,
     limit, time, message) and any other warning; a failure is recorded as its message.
     """
     joint, load, description, keys = PRESETS[name]
     t = times(name, settings)
-    out = {"description": description, "references": keys, "t": t, "groups": groups(joint, load), "orders": {}}
-    runs = {"0": dict(order=0), "1": dict(order=1, steps=settings["steps"]),
+    out = {"description": description, "references": keys, "t": t, "groups": groups(joint, load, SUPPORTED),
+           "tangential": {}, "orders": {}, "readings": {}}
+    runs = {"1": dict(order=1, steps=settings["steps"]),
             "reference": dict(order="reference", steps=settings["steps"], nodes=settings["nodes"]),
             "reference_coarse": dict(order="reference", steps=settings["steps"], nodes=settings["coarse_nodes"])}
-    for kwargs in runs.values():
-        kwargs["kinematics"] = KINEMATICS
-    for key, kwargs in runs.items():
-        if key not in orders:
-            continue
+    jobs = [(out["orders"], "0", dict(order=0, kinematics=SUPPORTED))] if "0" in orders else []
+    for reading in readings:
+        g = groups(joint, load, reading)
+        out["tangential"][reading] = {"eps": g["eps"], "eps_hat": g["eps_hat"]}
+        out["readings"][reading] = {}
+        jobs += [(out["readings"][reading], key, kwargs | {"kinematics": reading})
+                 for key, kwargs in runs.items() if key in orders]
+    for into, key, kwargs in jobs:
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always")
             try:
                 res = solve(joint, load, t, **kwargs)
             except (first_order.ValidityError, first_order.ConvergenceError, ValueError) as error:
-                out["orders"][key] = {"error": str(error)}
+                into[key] = {"error": str(error)}
                 continue
-        out["orders"][key] = {q: np.asarray(getattr(res, q)).tolist() for q in QUANTITIES}
-        out["orders"][key]["validity"] = [{"name": f.name, "value": f.value, "limit": f.limit, "t": f.t,
-                                           "message": f.message} for f in res.validity]
-        out["orders"][key]["warnings"] = sorted({str(w.message) for w in caught
-                                                 if not issubclass(w.category, ValidityWarning)})
+        into[key] = {q: np.asarray(getattr(res, q)).tolist() for q in QUANTITIES}
+        into[key]["validity"] = [{"name": f.name, "value": f.value, "limit": f.limit, "t": f.t,
+                                  "message": f.message} for f in res.validity]
+        into[key]["warnings"] = sorted({str(w.message) for w in caught if not issubclass(w.category, ValidityWarning)})
         if key == "1":  # how far the first order may be off in the approach (the identity delta01 missed)
-            out["orders"][key]["error_estimate"] = float(np.max(res.solution.error_estimate))
+            into[key]["error_estimate"] = float(np.max(res.solution.error_estimate))
     return out
 
 
@@ -237,7 +253,7 @@ def compute(progress=None, settings=SETTINGS) -> dict:
 def save(data, folder=None) -> None:
     """Write ``presets.json``: the runs, with their settings and provenance."""
     record = store.provenance("presets", SETTINGS) | {
-        "tangential_sign": TANGENTIAL_SIGN, "kinematics": KINEMATICS,
+        "tangential_sign": TANGENTIAL_SIGN, "readings": list(READINGS), "supported": SUPPORTED,
         "note": "SI units; semi_axes along the model's x1 (the more curved direction) and x2; see "
                 "cartilage/studies/presets.py", "presets": data}
     store.write_json(store.path(FILE, folder), record)
@@ -245,12 +261,12 @@ def save(data, folder=None) -> None:
 
 def load(folder=None) -> dict:
     """Read ``presets.json`` (default: the book's)."""
-    return store.read_json("presets", FILE, folder, keys=("presets", "settings", "kinematics"))
+    return store.read_json("presets", FILE, folder, keys=("presets", "settings", "readings", "supported"))
 
 
 DATASET = store.register(store.Dataset(
     "presets", (FILE,), compute, save, load, "the joint presets at orders 0, 1 and the reference "
-    "(formulation chapter)", "about 2 minutes"))
+    "(formulation chapter)", "about 3 minutes"))
 
 
 # --------------------------------------------------------------------------- what the formulation chapter cites
@@ -263,56 +279,82 @@ def thickness_ratios(data: dict | None = None) -> dict:
             for name, run in runs.items()}
 
 
-def tangential_changes(data: dict | None = None) -> dict:
-    """What the paper's tangential term changes in each preset: the reference against zero order, in per cent, at
-    the last reported time, for "approach", "area" and "peak_pressure" (``data`` as for :func:`thickness_ratios`)."""
+def _reading(reading: str) -> str:
+    if reading not in READINGS:
+        raise ValueError(f"reading = {reading!r} is not one of the stored readings {', '.join(map(repr, READINGS))} "
+                         f"(under {SUPPORTED!r}, the supported one, the paper's term is absent: order 0)")
+    return reading
+
+
+def tangential_changes(data: dict | None = None, *, reading: str) -> dict:
+    """What the paper's tangential term, in the stored ``reading`` (:data:`READINGS`), changes in each preset: the
+    reference against zero order, in per cent, at the last reported time, for "approach", "area" and
+    "peak_pressure" (``data`` as for :func:`thickness_ratios`); None where that reading's run failed."""
     runs = load()["presets"] if data is None else data
-    return {name: {q: 100 * (run["orders"]["reference"][q][-1] / run["orders"]["0"][q][-1] - 1)
-                   for q in ("approach", "area", "peak_pressure")} for name, run in runs.items()}
+    _reading(reading)
+
+    def change(run):
+        ref = run["readings"][reading]["reference"]
+        if "error" in ref:
+            return None
+        return {q: 100 * (ref[q][-1] / run["orders"]["0"][q][-1] - 1) for q in ("approach", "area", "peak_pressure")}
+
+    return {name: change(run) for name, run in runs.items()}
 
 
-def summary(data: dict | None = None) -> dict:
-    """The numbers the formulation chapter cites about the presets, as numbers (the chapter formats them), from
-    the stored runs (``data``: :func:`load` ``()["presets"]``; default the book's).
+def summary(data: dict | None = None, *, reading: str | None = None) -> dict:
+    """The numbers the chapters cite about the presets, as numbers (the chapters format them), from the stored runs
+    (``data``: :func:`load` ``()["presets"]``; default the book's), with the paper's tangential term in ``reading``
+    (one of :data:`READINGS`: the caller names it, so that the text can; without it, only the zero order's numbers).
 
-    Changes "change_*" are the reference against zero order at the last reported time, in per cent; "strain" is
-    approach / (h1 + h2) at zero order; "h_over_b" the thicker layer over the shorter semi-axis; "creep" the creep
-    time 1/chi in minutes; "creep_gain" the zero-order approach's growth over ten minutes of standing, in per cent;
-    "first_vs_ref" first order against the reference in the approach, in per cent, where the first order holds,
-    "zero_vs_ref" zero order against the reference; "first_estimate" the first order's estimated error of the approach
-    (its ``error_estimate``, largest over the run), in per cent, and "first_doubtful" how many exceed
-    :data:`cartilage.first_order.ACCURACY_WARN`.
+    Of the zero order, the same in every reading: "strain" is approach / (h1 + h2); "h_over_b" the thicker layer over
+    the shorter semi-axis; "creep" the creep time 1/chi in minutes; "creep_gain" the approach's growth over ten minutes
+    of standing, in per cent. In the reading: "eps_hat" |eps_hat| of each preset whose term is of the paper's form;
+    changes "change_*" are the reference against zero order at the last reported time, in per cent (presets whose
+    reference ran); "first_vs_ref" first order against the reference in the approach, in per cent, where the first
+    order holds, "zero_vs_ref" zero order against the reference; "first_estimate" the first order's estimated error
+    of the approach (its ``error_estimate``, largest over the run), in per cent, and "first_doubtful" how many exceed
+    :data:`cartilage.first_order.ACCURACY_WARN`; "first_invalid" how many presets have no first order in it.
     """
     runs = load()["presets"] if data is None else data
-
-    def change(run, q):
-        return 100 * (run["orders"]["reference"][q][-1] / run["orders"]["0"][q][-1] - 1)
-
-    valid = {n: run for n, run in runs.items() if "error" not in run["orders"]["1"]}
     standing = [run for n, run in runs.items() if "standing" in n]
     knee, hip = runs["knee, standing"], runs["hip, standing"]
-    return {
-        "eps_hat": [abs(run["groups"]["eps_hat"]) for run in runs.values()],
-        "change_approach": [change(run, "approach") for run in runs.values()],
-        "change_peak": [change(run, "peak_pressure") for run in runs.values()],
-        "change_area": [change(run, "area") for run in runs.values()],
+    zero = {
         "strain": [run["orders"]["0"]["strain"][-1] for run in runs.values()],
         "h_over_b": list(thickness_ratios(runs).values()),
         "creep": [run["groups"]["creep_time"] / 60 for run in runs.values()],
         "creep_gain": [100 * (run["orders"]["0"]["approach"][1] / run["orders"]["0"]["approach"][0] - 1)
                        for run in standing],
-        "first_invalid": len(runs) - len(valid),
-        "first_vs_ref": [100 * abs(run["orders"]["1"]["approach"][-1] / run["orders"]["reference"]["approach"][-1]
-                                   - 1) for run in valid.values()],
-        "zero_vs_ref": [100 * abs(run["orders"]["0"]["approach"][-1] / run["orders"]["reference"]["approach"][-1]
-                                  - 1) for run in runs.values()],
-        "first_estimate": [100 * run["orders"]["1"]["error_estimate"] for run in valid.values()],
-        "first_doubtful": sum(run["orders"]["1"]["error_estimate"] > first_order.ACCURACY_WARN
-                              for run in valid.values()),
-        "knee_change": change(knee, "approach"), "oa_change": change(runs["OA knee, standing"], "approach"),
-        "hip_change": change(hip, "approach"),
         "knee_strain": knee["orders"]["0"]["strain"][-1],
         "knee_b2": knee["orders"]["0"]["semi_axes"][-1][1], "knee_R2": PRESETS["knee, standing"][0].radii[0][1],
         "hip_b": hip["orders"]["0"]["semi_axes"][-1][0], "hip_R": PRESETS["hip, standing"][0].radii[0][0],
         "knee_area": knee["orders"]["0"]["area"][-1],
+    }
+    if reading is None:
+        return zero
+    _reading(reading)
+    orders = {name: run["readings"][reading] for name, run in runs.items()}
+
+    def change(name, q):
+        return 100 * (orders[name]["reference"][q][-1] / runs[name]["orders"]["0"][q][-1] - 1)
+
+    ran = [n for n in runs if "error" not in orders[n]["reference"]]
+    valid = [n for n in ran if "error" not in orders[n]["1"]]
+    return zero | {
+        "reading": reading,
+        "eps_hat": [abs(run["tangential"][reading]["eps_hat"]) for run in runs.values()
+                    if run["tangential"][reading]["eps_hat"] is not None],
+        "change_approach": [change(n, "approach") for n in ran],
+        "change_peak": [change(n, "peak_pressure") for n in ran],
+        "change_area": [change(n, "area") for n in ran],
+        "first_invalid": len(runs) - len(valid),
+        "first_vs_ref": [100 * abs(orders[n]["1"]["approach"][-1] / orders[n]["reference"]["approach"][-1] - 1)
+                         for n in valid],
+        "zero_vs_ref": [100 * abs(runs[n]["orders"]["0"]["approach"][-1] / orders[n]["reference"]["approach"][-1] - 1)
+                        for n in ran],
+        "first_estimate": [100 * orders[n]["1"]["error_estimate"] for n in valid],
+        "first_doubtful": sum(orders[n]["1"]["error_estimate"] > first_order.ACCURACY_WARN for n in valid),
+        "knee_change": change("knee, standing", "approach") if "knee, standing" in ran else None,
+        "oa_change": change("OA knee, standing", "approach") if "OA knee, standing" in ran else None,
+        "hip_change": change("hip, standing", "approach") if "hip, standing" in ran else None,
     }

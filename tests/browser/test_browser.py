@@ -19,6 +19,7 @@ import functools
 import http.server
 import json
 import os
+import re
 import shutil
 import threading
 import time
@@ -126,6 +127,7 @@ def _open(driver, url):
         "  MathJax.startup.promise.then(() => done('typeset'), e => done('MathJax failed: ' + e)); }"
         "else { done('no MathJax'); }")
     assert state in ("typeset", "no MathJax"), state
+    _typeset_all(driver)
     _frames(driver, 3)
     console = driver.get_log("browser")
     requests = []
@@ -134,6 +136,29 @@ def _open(driver, url):
         if message["method"] == "Network.requestWillBeSent":
             requests.append(message["params"]["request"]["url"])
     return console, requests
+
+
+def _typeset_all(driver, timeout: float = 120.0) -> None:
+    """Open every dropdown (a reader who opens an answer sees its equations), then scroll until MathJax has typeset
+    every equation of the page, then back to the top. MathJax typesets lazily (``ui/lazy`` in _config.yml): an
+    equation that has not been in view is an empty ``mjx-container`` holding an ``mjx-lazy`` marker, and measuring it
+    measures nothing. Each visible marker is scrolled into view in turn until none is left; markers that no scrolling
+    shows (inside content hidden otherwise) are typeset by MathJax's ``lazyTypesetAll``; a page that keeps one for
+    ``timeout`` seconds fails."""
+    driver.execute_script("document.querySelectorAll('details').forEach(d => { d.open = true; });")
+    end = time.monotonic() + timeout
+    while True:
+        left = driver.execute_script(
+            "const all = [...document.querySelectorAll('mjx-lazy')];"
+            "const shown = all.find(m => m.closest('mjx-container').getClientRects().length > 0);"
+            "if (shown) shown.scrollIntoView({block: 'center'});"
+            "else if (all.length) MathJax.startup.document.lazyTypesetAll();"
+            "return all.length;")
+        if not left:
+            break
+        assert time.monotonic() < end, f"{left} equations still not typeset after {timeout:g} s"
+        _frames(driver, 2)
+    driver.execute_script("window.scrollTo(0, 0);")
 
 
 _TEXT = """
@@ -170,6 +195,10 @@ def test_page(browser, site, page):
     text = browser.execute_script(_TEXT)
     for marker in ("$$", "\\(", "\\[", "\\begin{"):
         assert marker not in text, f"raw TeX {marker!r} on {page}: ...{text[max(0, text.find(marker) - 80):][:200]}..."
+    # a lone $ or a TeX control word (\\cos, \\frac) in the rendered text outside code and equations: math that MyST
+    # did not read as math (a source line beginning with "+ " becomes a list item and splits $...$ in two)
+    for match in re.finditer(r"\$|\\[A-Za-z]{2,}", text):
+        raise AssertionError(f"raw TeX {match.group()!r} on {page}: ...{text[max(0, match.start() - 80):][:200]}...")
     # text inside typeset equations (MathJax's assistive MathML) with a backslash: TeX that MathJax did not read,
     # such as \_ inside \texttt
     leaked = browser.execute_script(
@@ -198,11 +227,21 @@ def test_page(browser, site, page):
             "[...document.querySelectorAll('article table, article img')]"
             ".filter(e => e.getBoundingClientRect().right > W + 1)"
             ".map(e => e.tagName + ' ' + Math.round(e.getBoundingClientRect().right))];")
+        # equations wider than a phone scroll inside their box, with a visible cue (book.css: a shadow at the edge
+        # they continue past); one without the cue is cut off without a sign
+        scrolling, uncued = browser.execute_script(
+            "const all = [...document.querySelectorAll('article mjx-container[display=\"true\"]')]"
+            ".filter(e => e.scrollWidth > e.clientWidth + 1);"
+            "return [all.length, all.filter(e => { const c = getComputedStyle(e);"
+            "  return !(c.backgroundImage.includes('gradient') && ['auto', 'scroll'].includes(c.overflowX)); })"
+            "  .map(e => e.textContent.slice(0, 60))];")
     finally:
         browser.execute_cdp_cmd("Emulation.clearDeviceMetricsOverride", {})
     assert width[1] == PHONE, width
     assert width[0] <= width[1], f"{page} scrolls sideways at {PHONE} px: scrollWidth {width[0]} > {width[1]}"
     assert not wide, f"{page}: wider than the phone's screen at {PHONE} px: {wide}"
+    assert not uncued, f"{page}: equations cut off at {PHONE} px without a cue: {uncued}"
+    print(f"{page}: {scrolling} displayed equations scroll inside their box at {PHONE} px")
 
 
 def test_cited_labels_show_printed_numbers():

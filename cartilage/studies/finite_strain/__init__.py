@@ -61,7 +61,7 @@ VARIANTS = {
     "none": {"S": 0.0, "P": 0.0},
     "consistent": {"S": 1.0, "P": 1.0},  # every first-order term of the exact gap, -u . grad w included
     "as printed": {"S": 1.0, "P": 0.0},  # u . grad Phi_n of the layer's own bone
-    "horizontal": {"S": -1.0, "P": 0.0},  # the book's earlier reading: horizontal displacements, derived sign
+    "horizontal": {"S": -1.0, "P": 0.0},  # horizontal displacements: Phi(x - u), the sign opposite to the print
     "with traction": {"S": None, "P": None},  # the consistent kinematics and the inclined contact traction
 }
 FILES = ("finite-strain.csv", "finite-strain-checks.json")
