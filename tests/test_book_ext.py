@@ -6,6 +6,7 @@ The built pages are checked in the browser tests; here the rules themselves, aga
 from __future__ import annotations
 
 import json
+import os
 import re
 import sys
 from pathlib import Path
@@ -86,7 +87,7 @@ def test_students_notebooks_keep_no_answer():
     stripped = exercises.strip_notebook(notebook)
     text = json.dumps(stripped)
     assert ":::{admonition} Solution" not in text and ":::{admonition} Answer" not in text
-    assert "run-yourself" not in text and "cartilage-source.zip" not in text
+    assert "run-yourself" in text and "cartilage-source.zip" in text  # the note links the students' archive
     assert not any(exercises.TAG in c["metadata"].get("tags", []) for c in stripped["cells"])
     # everything else is kept: every exercise, every other cell
     assert text.count(":::{admonition} Exercise") == json.dumps(notebook).count(":::{admonition} Exercise") == 4
@@ -110,3 +111,46 @@ def test_cite_block_is_the_citation_file():
     assert 'href="https://arxiv.org/abs/1503.06206"' in html and "{archive}" in html and "make lab" in html
     assert "{archive}" not in citation.footer(cff, archive=False)
     assert "students' edition" in citation.footer(cff, archive=False, students=True)
+    students = citation.footer(cff, archive=True, students=True)
+    assert "students' edition" in students and "{archive}" in students and "make lab" in students
+
+
+def _answers(notebook: dict) -> int:
+    """How many answers a notebook holds: Solution and Answer dropdowns, and solution cells."""
+    text = "".join("".join(c["source"]) for c in notebook["cells"] if c["cell_type"] == "markdown")
+    return (len(re.findall(r"^:::\{admonition\} (?:Solution|Answer)\b", text, re.M))
+            + sum(exercises.TAG in c.get("metadata", {}).get("tags", []) for c in notebook["cells"]))
+
+
+def test_the_students_archive_holds_every_chapter_and_no_answer(tmp_path):
+    """The students' build's source archive (citation.archive with students=True): every chapter of the commit, with
+    its exercises and its note on how to run it, none of its answers, no tests (they check the answers); the library
+    and the data whole. The teachers' archive of the same commit holds the answers (the check is not vacuous)."""
+    import subprocess
+    import zipfile
+
+    if subprocess.run(["git", "-C", str(ROOT), "rev-parse", "HEAD"], capture_output=True).returncode:
+        pytest.skip("not a git checkout: the build writes no archive")
+    teachers, students = tmp_path / "t", tmp_path / "s"
+    assert citation.archive(teachers) and citation.archive(students, students=True)
+    mask = os.umask(0o022)
+    os.umask(mask)
+    assert (students / citation.ARCHIVE).stat().st_mode & 0o777 == 0o666 & ~mask  # as any file the build writes
+    with zipfile.ZipFile(teachers / citation.ARCHIVE) as t, zipfile.ZipFile(students / citation.ARCHIVE) as s:
+        names, kept = set(t.namelist()), set(s.namelist())
+        chapters = sorted(n for n in names if n.startswith("cartilage/book/") and n.endswith(".ipynb"))
+        assert chapters and set(chapters) <= kept
+        assert sum(_answers(json.loads(t.read(n))) for n in chapters) > 0
+        for name in chapters:
+            full, stripped = json.loads(t.read(name)), json.loads(s.read(name))
+            assert _answers(stripped) == 0, name
+            first = "".join(stripped["cells"][0]["source"])
+            assert "run-yourself" in first and "cartilage-source.zip" in first, name
+            exercises_of = lambda nb: json.dumps(nb).count(":::{admonition} Exercise")  # noqa: E731
+            assert exercises_of(stripped) == exercises_of(full), name
+        assert not any(n.startswith("cartilage/tests/") for n in kept)
+        assert any(n.startswith("cartilage/tests/") for n in names)
+        for name in names - kept:
+            assert name.startswith("cartilage/tests/"), name
+        for name in kept - set(chapters):  # the library, the data, the Makefile: byte for byte
+            assert s.read(name) == t.read(name), name

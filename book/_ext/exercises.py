@@ -8,8 +8,9 @@ answer may go on in code cells tagged ``solution``, right after the markdown cel
   nothing of an answer is in plain view.
 * Student build (``hide_solutions: true`` in the Sphinx config; ``make book-student``): every Solution and Answer
   dropdown and every ``solution`` cell is removed from the pages, and from the notebooks the pages offer for
-  download (``_sources/``), which are rewritten without them once the build is done; so is each chapter's note
-  that links the source, and the source archive is not written (``book/_ext/citation.py``).
+  download (``_sources/``), which are rewritten without them once the build is done; each chapter's note that
+  links the source stays, and links the students' archive, the source without the answers and the tests
+  (``book/_ext/citation.py``).
 
 The rules are in :func:`is_answer` and :func:`strip_notebook`, tested in ``tests/test_exercises.py``.
 """
@@ -29,11 +30,9 @@ TAG = "solution"
 # a MyST answer admonition in a markdown cell, from its fence to the closing fence
 _ANSWER_BLOCK = re.compile(r"^:::\{admonition\} (?:" + "|".join(ANSWER_TITLES) + r")\b.*?^:::[ \t]*\n?",
                            re.M | re.S)
-#: the class of each chapter's "Run this chapter yourself" note, which links the source (and so the answers): the
-#: students' build leaves it out
+#: the class of each chapter's "Run this chapter yourself" note, which links the source archive (in the students'
+#: build, theirs, without the answers)
 RUN_YOURSELF = "run-yourself"
-_RUN_BLOCK = re.compile(r"^:::\{admonition\} [^\n]*\n:class: [^\n]*\b" + RUN_YOURSELF + r"\b.*?^:::[ \t]*\n?",
-                        re.M | re.S)
 
 
 def is_answer(node) -> bool:
@@ -73,19 +72,16 @@ def _doctree_read(app, doctree) -> None:
     if hide:
         for answer in list(doctree.findall(is_answer)):
             answer.parent.remove(answer)
-        for note in list(doctree.findall(lambda n: isinstance(n, nodes.admonition) and RUN_YOURSELF in n["classes"])):
-            note.parent.remove(note)
 
 
 def strip_notebook(notebook: dict) -> dict:
-    """A notebook without its answers: no ``solution`` cells, no Solution or Answer admonitions in markdown, and no
-    "Run this chapter yourself" note (it links the source, which holds the answers)."""
+    """A notebook without its answers: no ``solution`` cells and no Solution or Answer admonitions in markdown."""
     cells = []
     for cell in notebook["cells"]:
         if TAG in cell.get("metadata", {}).get("tags", []):
             continue
         if cell["cell_type"] == "markdown":
-            text = _RUN_BLOCK.sub("", _ANSWER_BLOCK.sub("", "".join(cell["source"])))
+            text = _ANSWER_BLOCK.sub("", "".join(cell["source"]))
             cell = cell | {"source": text.splitlines(keepends=True)}
         cells.append(cell)
     return notebook | {"cells": cells}
