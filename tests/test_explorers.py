@@ -4,6 +4,7 @@ closed form against physical.solve; the live explorers' messages instead of trac
 
 What the browser does with these tables is checked in tests/browser/test_browser.py."""
 
+import functools
 import json
 import math
 import os
@@ -11,6 +12,7 @@ import random
 import re
 import subprocess
 import sys
+import warnings
 
 import numpy as np
 import pytest
@@ -324,22 +326,156 @@ def test_static_explorers_are_deterministic():
     assert item["target_id"] == "explorer-zero-order"
 
 
-def _run_physical_js(settings, kinematics="none"):
+@functools.cache
+def _physical_P() -> str:
+    """The physical explorer's stored first-order views as its JavaScript gets them (static.physical_data), JSON."""
+    from cartilage.site.explorers import static
+
+    data = static.physical_data(explorers.load_physical_first_order())
+    return json.dumps({k: (v.tolist() if isinstance(v, np.ndarray) else v) for k, v in data.items()})
+
+
+def _run_physical_js(settings, kinematics="none", probes=()):
     """The physical explorer's whole callback (prelude, sympy's formulas, js/physical.js), run by Node.js at slider
-    settings with the tangential reading ``kinematics``: what its text says and the numbers evaluate() returns."""
+    settings with the tangential reading ``kinematics``: what its text says, the numbers evaluate() returns, the
+    first-order contour it draws and, for each (e1, e2, eps_hat) of ``probes``, what its firstOrder() looks up."""
+    import tempfile
+
     from cartilage.site.explorers import static
 
     code = static._js("prelude") + static.physical_code() + static._js("physical")
     sliders = json.dumps({k: {"value": v} for k, v in settings.items()})
-    script = [f"const controls = new Map(Object.entries({sliders}));",
+    script = [f"const P = {_physical_P()};",
+              f"const controls = new Map(Object.entries({sliders}));",
               f"controls.set('kinematics', {{active: {physical.KINEMATICS.index(kinematics)}}});",
               f"const kinematics = {json.dumps(list(physical.KINEMATICS))};",
-              "const zone = {}, zone0 = {}, div = {text: ''};",
-              "(function () {", code, "})();",
-              "console.log(JSON.stringify({text: div.text, r: (function () {", static._js("prelude"),
-              static.physical_code(), "return evaluate(); })()}));"]
-    out = subprocess.run([NODE, "-e", "\n".join(script)], capture_output=True, text=True, check=True).stdout
+              "const zone = {}, zone0 = {}, zone1 = {}, div = {text: ''}; let probed = [];",
+              "(function () {", code, f"probed = {json.dumps(list(probes))}.map(p => firstOrder(...p));", "})();",
+              "console.log(JSON.stringify({text: div.text, zone1: zone1.data, probed: probed, r: (function () {",
+              static._js("prelude"), static.physical_code(), "return evaluate(); })()}));"]
+    with tempfile.NamedTemporaryFile("w", suffix=".js", delete=False) as f:  # the views are too long for a command
+        f.write("\n".join(script))
+    try:
+        out = subprocess.run([NODE, f.name], capture_output=True, text=True, check=True).stdout
+    finally:
+        os.remove(f.name)
     return json.loads(out)
+
+
+def _first_order_settings(n, rng):
+    """(e1, e2, eps_hat) drawn uniformly over the physical explorer's first-order table."""
+    g = explorers.PHYSICAL_FIRST_ORDER_GRID
+    return [tuple(float(rng.uniform(g[k][0], g[k][-1])) for k in ("e1", "e2", "eps_hat")) for _ in range(n)]
+
+
+def test_physical_first_order_views_against_first_order_solve():
+    """The physical explorer's first-order view (tables.physical_first_order_view: trilinear between the eight table
+    points around the setting) against cartilage.first_order.solve at that setting, at 200 seeded settings over the
+    whole table: no view where the first order fails (a view needs all eight points to hold); where there is one,
+    the ratios to zero order within 10 times the largest error measured over 300 other seeded settings: approach
+    8.8e-4, peak 6.7e-4, semi-axis along x1 2.3e-4, along x2 1.0e-2 (near the edge of the first order's range, where
+    the ratios turn fast), and the estimate 7.5e-4 (absolute). About a sixth of the settings where the first order
+    holds have no view: a table point next to them fails."""
+    from cartilage import first_order as fo
+    from cartilage import zero_order
+
+    tables = explorers.load_physical_first_order()
+    bound = {"delta": 8.8e-3, "peak": 6.7e-3, "axis_1": 2.3e-3, "axis_2": 0.1}
+    shown = 0
+    for e1, e2, eps in _first_order_settings(200, np.random.default_rng(20261225)):
+        view = explorers.physical_first_order_view(tables, e1, e2, eps)
+        try:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", fo.AccuracyWarning)
+                sol = fo.solve(ContactModel(e1, e2, 1.0, 1.0, eps), StepLoad(1.0), [0.0])
+        except (fo.ValidityError, fo.ConvergenceError):
+            assert view["status"] not in ("valid", "doubtful"), (e1, e2, eps)
+            continue
+        if view["status"] not in ("valid", "doubtful"):
+            assert view["text"], (e1, e2, eps)
+            continue
+        zero = zero_order.solve(ContactModel(e1, 1.0, 1.0, 1.0), StepLoad(1.0), [0.0])
+        axes = sol.semi_axes()[0]
+        exact = {"delta": sol.delta[0] / zero.delta[0], "peak": sol.peak[0] / zero.peak[0],
+                 "axis_1": axes[0] / zero.b[0], "axis_2": axes[1] * zero.beta[0] / zero.b[0]}
+        for name, value in exact.items():
+            assert view[name] == pytest.approx(value, rel=bound[name]), (name, e1, e2, eps)
+        assert view["estimate"] == pytest.approx(sol.error_estimate[0], abs=7.5e-3)
+        assert view["status"] == ("doubtful" if view["estimate"] > fo.ACCURACY_WARN else "valid")
+        shown += 1
+    assert shown >= 60  # measured 141 of 300: the comparison is not vacuous
+
+
+def test_physical_first_order_scales_to_the_joint():
+    """The explorer multiplies the stored dimensionless ratios by its zero order: the first order at t = 0 depends
+    on e1, e2 and eps_hat alone, and its lengths scale as the joint's (F/mu)^(1/6). physical.solve at order 1 for three
+    presets in every reading (a step load of the preset's force) against the view (bound: 10 times the table's error
+    above, 1e-2 in the approach)."""
+    from cartilage.studies import presets
+
+    tables = explorers.load_physical_first_order()
+    for name in ("knee, standing", "ankle, standing", "hip, standing"):
+        joint, load, *_ = presets.PRESETS[name]
+        step = StepLoad(load.F0)
+        zero = physical.solve(joint, step, [0.0], order=0)
+        for reading in presets.READINGS:
+            model, _ = joint.model(step, kinematics=reading)
+            view = explorers.physical_first_order_view(tables, model.e1, model.e2, model.eps)
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")
+                first = physical.solve(joint, step, [0.0], order=1, kinematics=reading)
+            assert view["delta"] == pytest.approx(first.approach[0] / zero.approach[0], rel=1e-2), (name, reading)
+            assert view["peak"] == pytest.approx(first.peak_pressure[0] / zero.peak_pressure[0], rel=1e-2)
+            for n in (0, 1):
+                assert view[f"axis_{n + 1}"] == pytest.approx(first.semi_axes[0, n] / zero.semi_axes[0, n], rel=1e-2)
+
+
+@pytest.mark.skipif(NODE is None and not os.environ.get("REQUIRE_NODE"),
+                    reason="node (Node.js) is not installed: the explorer's JavaScript is not run")
+def test_the_physical_javascript_looks_up_what_python_does():
+    """js/physical.js's firstOrder() at 40 seeded settings against tables.physical_first_order_view on the same
+    single-precision views as the browser gets (both interpolate in double precision, corner by corner in the same
+    order: 1e-9 relative), the same status, and the same message where there is no view."""
+    tables = {k: (v.astype(np.float32) if isinstance(v, np.ndarray) and v.dtype == np.float64 else v)
+              for k, v in explorers.load_physical_first_order().items()}
+    probes = _first_order_settings(40, np.random.default_rng(2612))
+    js = _run_physical_js({k: v[0] for k, v in explorers.SLIDERS["physical"].items()}, "as printed", probes)
+    views = 0
+    for probe, shown in zip(probes, js["probed"], strict=True):
+        view = explorers.physical_first_order_view(tables, *probe)
+        assert shown["status"] == view["status"], probe
+        if "text" in view:
+            assert shown["text"] == view["text"]
+            continue
+        for name in explorers.PHYSICAL_SCALARS:
+            assert shown[name] == pytest.approx(view[name], rel=1e-9, abs=1e-12), (name, probe)
+        np.testing.assert_allclose(shown["R"], view["R"], rtol=1e-9)
+        views += 1
+    assert views >= 10
+
+
+@pytest.mark.skipif(NODE is None and not os.environ.get("REQUIRE_NODE"),
+                    reason="node (Node.js) is not installed: the explorer's JavaScript is not run")
+@pytest.mark.parametrize("kinematics", physical.KINEMATICS)
+def test_the_physical_explorer_draws_the_reading(kinematics):
+    """Each reading button changes what is drawn: at the knee (the sliders' defaults) the first-order zone at t = 0
+    is drawn for every reading with a term, its semi-axes those of physical.solve at order 1 (1e-2, as above) and
+    none for "none"; the text gives the first order's approach."""
+    values = {k: v[0] for k, v in explorers.SLIDERS["physical"].items()}
+    js = _run_physical_js(values, kinematics)
+    if kinematics == "none":
+        assert js["zone1"] == {"x": [], "y": []} and "the zero order (no tangential term)" in js["text"]
+        return
+    joint, _, _ = _physical_reference(values)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        first = physical.solve(joint, StepLoad(values["F"]), [0.0], order=1, kinematics=kinematics)
+    x, y = np.asarray(js["zone1"]["x"]), np.asarray(js["zone1"]["y"])
+    assert x.size > 0, js["text"]
+    assert np.max(x) == pytest.approx(1e3 * first.semi_axes[0, 0], rel=1e-2)
+    assert np.max(y) == pytest.approx(1e3 * first.semi_axes[0, 1], rel=1e-2)
+    approach = float(re.search(r"first order at t = 0</b> \(dotted\): approach (\d+) \u03bcm", js["text"]).group(1))
+    assert approach == pytest.approx(1e6 * first.approach[0], rel=1e-2, abs=0.5)
 
 
 @pytest.mark.skipif(NODE is None and not os.environ.get("REQUIRE_NODE"),

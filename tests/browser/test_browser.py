@@ -414,6 +414,13 @@ def _move_every_control(driver, explorer, names):
         inactive = [b for b in buttons if "bk-active" not in (b.get_attribute("class") or "")]
         inactive[0].click()
         assert _changed(driver, host, picture), f"{explorer}: the load buttons changed nothing drawn"
+    if "kinematics" in names:  # each reading of the tangential term draws its own first-order zone (or none)
+        for label in _model(driver, explorer, "kinematics", "labels")[1:] + ["none"]:
+            picture = _drawing(driver, host)
+            button = [b for b in driver.execute_script(_FIND, host, ".bk-btn") if b.text == label][0]
+            driver.execute_script("arguments[0].scrollIntoView({block: 'center'});", button)
+            button.click()
+            assert _changed(driver, host, picture), f"{explorer}: the reading {label!r} changed nothing drawn"
 
 
 def test_zero_order_explorer(browser, site):
@@ -685,6 +692,75 @@ def test_explorer_on_a_phone(browser, site, explorer, page):
     assert not narrow, f"{page} at {PHONE} px: plots narrower than {MIN_PLOT_PX} px: {narrow}"
     clipped = [(width, p) for width, plots in found.items() for p in plots if p["text"] > p["room"]]
     assert not clipped, f"{page}: titles wider than their plots: {clipped}"
+
+
+def _settled(driver, timeout: float = 10.0) -> None:
+    """Wait until the page stops moving: two reads of the scroll position and of the layout, a frame apart, agree
+    (a loaded machine may still be scrolling or laying out when the next frame comes)."""
+    end, last = time.monotonic() + timeout, None
+    while time.monotonic() < end:
+        now = driver.execute_script("return [window.scrollY, document.documentElement.scrollHeight];")
+        if now == last:
+            return
+        last = now
+        _frames(driver, 2)
+
+
+_REDRAW = """
+// ms from a slider's change to the next frame drawn after it (the callback runs on the change; the canvas is painted
+// on the animation frame after), for n changes of the slider name by one step and back, one after another
+const [name, n, done] = [arguments[0], arguments[1], arguments[arguments.length - 1]];
+const doc = Bokeh.documents.find(d => d.get_model_by_name("physical-ready"));
+const slider = doc.get_model_by_name(name), start = slider.value, times = [];
+const next = k => {
+  if (k === n) { slider.value = start; done(times); return; }
+  const t0 = performance.now();
+  slider.value = k % 2 ? start : start + slider.step;
+  requestAnimationFrame(() => requestAnimationFrame(() => { times.push(performance.now() - t0); next(k + 1); }));
+};
+next(0);
+"""
+
+
+def test_the_physical_explorer_keeps_its_plot_in_view_on_a_phone(browser, site, record_property):
+    """At 412 px the physical explorer's plot comes first and stays in view, under the page's header, while the
+    reader scrolls down to its last slider (the time) and moves it: the plot's box lies inside the viewport, below
+    the header, with the slider's handle in view too. Prints the slider-to-redraw time (median of 5; the issue's
+    goal is 50 ms on a quiet machine), which the test does not assert (a time is a measurement, not a criterion)."""
+    from cartilage.site.explorers import static
+
+    browser.execute_cdp_cmd("Emulation.setDeviceMetricsOverride",
+                            {"width": PHONE, "height": 900, "deviceScaleFactor": 1, "mobile": True})
+    try:
+        _open(browser, urljoin(site, "book/formulation.html"))
+        _ready(browser, "physical")
+        host = browser.find_element("id", "explorer-physical")
+        handles = browser.execute_script(_FIND, host, ".noUi-handle")
+        browser.execute_script("arguments[0].scrollIntoView({block: 'end'});", handles[-1])
+        _frames(browser, 3)
+        _settled(browser)  # the scroll and the sticky layout done: two reads of the positions agree
+        plot = browser.execute_script(
+            "const found = []; const walk = root => { for (const el of root.querySelectorAll('*')) {"
+            f"  if (el.classList && el.classList.contains('{static.PINNED}')) found.push(el);"
+            "  if (el.shadowRoot) walk(el.shadowRoot); } }; walk(document);"
+            "const box = found[0].getBoundingClientRect(), header = document.querySelector('.bd-header');"
+            "return {top: box.top, bottom: box.bottom, height: window.innerHeight,"
+            "        header: header ? header.getBoundingClientRect().bottom : 0};")
+        handle = browser.execute_script("const b = arguments[0].getBoundingClientRect();"
+                                        "return {top: b.top, bottom: b.bottom};", handles[-1])
+        # the header, where it stays on screen, is above the plot; the handle below the plot, on screen
+        assert max(plot["header"], 0) - 1 <= plot["top"] and plot["bottom"] <= plot["height"], plot
+        assert plot["bottom"] <= handle["top"] and handle["bottom"] <= plot["height"], (plot, handle)
+        times = sorted(browser.execute_async_script(_REDRAW, "t", 5))
+        line = (f"physical explorer, slider to redraw at {PHONE} px: median {times[2]:.0f} ms of "
+                f"{[round(t) for t in times]}")
+        (ROOT / "_build").mkdir(exist_ok=True)
+        with (ROOT / "_build" / "time-to-interactive.txt").open("a", encoding="utf-8") as out:
+            out.write(line + "\n")
+        print(line)
+        record_property("redraw", line)
+    finally:
+        browser.execute_cdp_cmd("Emulation.clearDeviceMetricsOverride", {})
 
 
 def test_figures_are_shown_at_the_width_their_text_was_sized_for(browser, site):

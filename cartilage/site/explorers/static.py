@@ -20,10 +20,16 @@ import numpy as np
 
 from ... import first_order, physical, relations, symbolic
 from ..sliders import FIRST_ORDER_GRID, LOAD_NAMES, LOADS, PHYSICAL_UNITS, SLIDERS
-from .tables import PHYSICAL_LIMIT_STEPS, load_first_order, zero_order_tables, zero_order_view
+from .tables import (
+    PHYSICAL_LIMIT_STEPS,
+    load_first_order,
+    load_physical_first_order,
+    zero_order_tables,
+    zero_order_view,
+)
 
 __all__ = ["StaticExplorer", "zero_order_data", "zero_order_static",
-           "first_order_static", "physical_static", "physical_code"]
+           "first_order_static", "physical_static", "physical_code", "physical_data", "PINNED"]
 
 
 @cache
@@ -110,10 +116,17 @@ MIN_PLOT_PX = 300
 _WRAP = [":host { flex-wrap: wrap; }"]
 
 
-def _row(items):
+def _row(items, **kwargs):
     from bokeh.layouts import row
 
-    return row(items, sizing_mode="stretch_width", stylesheets=_WRAP)
+    return row(items, sizing_mode="stretch_width", stylesheets=_WRAP, **kwargs)
+
+
+#: on a narrow screen, the plots of a ``pinned`` explorer come first and stay in view (under the page's header)
+#: while the reader scrolls through the controls below them and moves one
+PINNED = "explorer-pinned-plots"
+_PIN = [f"@media (max-width: 720px) {{ .{PINNED} {{ order: -1; position: sticky; "
+        "top: var(--pst-header-height, 4rem); z-index: 5; background: var(--pst-color-background, #fff); } }"]
 
 
 def _figure(title, x_label, y_label, **kwargs):
@@ -128,9 +141,11 @@ def _figure(title, x_label, y_label, **kwargs):
     return fig
 
 
-def _assemble(name, controls, plots, div, code, args, beside=False):
+def _assemble(name, controls, plots, div, code, args, beside=False, titles=None, pinned=False):
     """Lay out sliders, plots and text (under the plots, or ``beside`` them); run ``code`` on every change and once
-    when the page is ready."""
+    when the page is ready. ``titles`` labels controls that have no title of their own (button groups), above them;
+    ``pinned`` puts the plots (one row, the text under it) first on a narrow screen and keeps them in view while the
+    controls scroll (:data:`PINNED`)."""
     from bokeh.document import Document
     from bokeh.layouts import column
     from bokeh.models import CustomJS, Div
@@ -138,20 +153,25 @@ def _assemble(name, controls, plots, div, code, args, beside=False):
     callback = CustomJS(args=args | {"controls": controls}, code=_js('prelude') + code)
     for widget in controls.values():
         widget.js_on_change("active" if hasattr(widget, "active") else "value", callback)
-    widgets = list(controls.values())
-    for widget in widgets:
+    widgets = []
+    for key, widget in controls.items():
         widget.min_width = 200  # two sliders a row on a wide screen, one on a phone
+        title = (titles or {}).get(key)
+        widgets.append(column(Div(text=title), widget, sizing_mode="stretch_width", min_width=200) if title
+                       else widget)
     rows = [_row(widgets[n:n + 2]) for n in range(0, len(widgets), 2)]
     # the loader sets this hidden Div's text once the explorer is on the page: the first drawing is the browser's
     ready = Div(text="", visible=False, name=f"{name}-ready")
     ready.js_on_change("text", callback)
-    if beside:
+    if pinned:
+        body = [_row(plots, css_classes=[PINNED]), div]
+    elif beside:
         div.min_width = MIN_PLOT_PX
         body = [_row([*plots, div])]
     else:  # plots: one row, or a list of rows
         rows_of_plots = plots if isinstance(plots[0], list) else [plots]
         body = [*(_row(p) for p in rows_of_plots), div]
-    layout = column(*rows, *body, ready, sizing_mode="stretch_width", name=name)
+    layout = column(*rows, *body, ready, sizing_mode="stretch_width", name=name, stylesheets=_PIN if pinned else [])
     Document().add_root(layout)
     return StaticExplorer(name, layout)
 
@@ -344,19 +364,37 @@ const findings = r => LIMITS.filter(L => r[L.step] > L.limit).map(L => ({{name: 
     return "const evaluate = () => {\n" + "\n".join("  " + line for line in lines) + "\n};\n" + findings
 
 
-def physical_static() -> StaticExplorer:
+def physical_data(tables) -> dict:
+    """What the physical explorer's JavaScript gets as ``P``: the first order at the instant of loading
+    (:func:`physical_first_order_tables`), in single precision, flattened."""
+    data = _float32(e1=tables["e1"], e2=tables["e2"], eps_hat=tables["eps_hat"], psi=tables["psi"],
+                    scalars=tables["scalars"], beta=tables["beta"], R=tables["R"])
+    return data | {"status": np.ascontiguousarray(tables["status"], dtype=np.int8).ravel(),
+                   "message": np.ascontiguousarray(tables["message"], dtype=np.int16).ravel(),
+                   "messages": list(tables["messages"]), "warn": 100 * first_order.ACCURACY_WARN}
+
+
+def physical_static(tables=None) -> StaticExplorer:
     """The physical-units explorer for the static book: twelve sliders, the zero-order closed form evaluated by
-    the browser (:func:`physical_code`)."""
+    the browser (:func:`physical_code`), and, in the reading of the tangential term the reader picks, the first order
+    at the instant of loading from the stored views (:func:`load_physical_first_order`, or ``tables``)."""
     from bokeh.models import ColumnDataSource, Div, RadioButtonGroup
 
+    T = load_physical_first_order() if tables is None else tables
     controls = _widgets("physical") | {"kinematics": RadioButtonGroup(
         labels=list(physical.KINEMATICS), active=physical.KINEMATICS.index(physical.DEFAULT_KINEMATICS),
         name="kinematics")}
     zone, zone0 = ColumnDataSource({"x": [], "y": []}, name="physical-zone"), ColumnDataSource({"x": [], "y": []})
-    fig = _figure("zero-order contact ellipse", "x₁ (mm)", "x₂ (mm)", match_aspect=True)
-    fig.line("x", "y", source=zone, color="#1f77b4", line_width=2, legend_label="at t")
+    zone1 = ColumnDataSource({"x": [], "y": []}, name="physical-first-order")
+    fig = _figure("contact zone", "x₁ (mm)", "x₂ (mm)", match_aspect=True)
+    fig.line("x", "y", source=zone, color="#1f77b4", line_width=2, legend_label="zero order at t")
     fig.line("x", "y", source=zone0, color="#1f77b4", line_dash="dashed", legend_label="at t = 0")
+    fig.line("x", "y", source=zone1, color="#d62728", line_width=2, line_dash="dotted",
+             legend_label="first order, t = 0")
     _legend_below(fig)
     div = Div(text="", sizing_mode="stretch_width", name="text")
-    args = {"zone": zone, "zone0": zone0, "div": div, "kinematics": list(physical.KINEMATICS)}
-    return _assemble("physical", controls, [fig], div, physical_code() + _js('physical'), args, beside=True)
+    args = {"zone": zone, "zone0": zone0, "zone1": zone1, "div": div, "kinematics": list(physical.KINEMATICS),
+            "P": physical_data(T)}
+    titles = {"kinematics": "<b>Reading of the tangential term</b> (the formulation chapter's box of readings)"}
+    return _assemble("physical", controls, [fig], div, physical_code() + _js('physical'), args, titles=titles,
+                     pinned=True)

@@ -32,10 +32,12 @@ from ...first_order import AccuracyWarning, ConvergenceError
 from ...loads import StepLoad
 from ...model import ContactModel
 from ...zone import ValidityError
-from ..sliders import FIRST_ORDER_GRID, LOADS, PHYSICAL_UNITS, ZERO_ORDER_GRID, defaults
+from ..sliders import FIRST_ORDER_GRID, LOADS, PHYSICAL_UNITS, ZERO_ORDER_GRID, axis, defaults
 
 __all__ = ["zero_order_tables", "zero_order_view", "first_order_tables", "first_order_view", "first_order_counts",
-           "save_first_order", "load_first_order", "physical_values", "STATUS", "PHYSICAL_LIMIT_STEPS", "DATASET"]
+           "save_first_order", "load_first_order", "physical_values", "STATUS", "PHYSICAL_LIMIT_STEPS", "DATASET",
+           "PHYSICAL_FIRST_ORDER_GRID", "PHYSICAL_SCALARS", "physical_first_order_tables", "physical_first_order_view",
+           "save_physical_first_order", "load_physical_first_order", "PHYSICAL_DATASET"]
 
 _FIRST_ORDER_FILE = "explorer-first-order"
 
@@ -317,3 +319,117 @@ DATASET = store.register(store.Dataset(
     _FIRST_ORDER_FILE, (f"{_FIRST_ORDER_FILE}.npz", f"{_FIRST_ORDER_FILE}.json"),
     lambda progress=None: first_order_tables(progress=progress), save_first_order, load_first_order,
     "the first-order explorer's stored views", "about a minute"))
+
+
+# --------------------------------------------------------------------------- the physical explorer's first order
+
+#: the physical explorer's first-order views: (e1, e2, eps_hat) on a grid that covers the joints of the presets in
+#: every reading (e1 0.42 to 1, e2 0.42 to 1, |eps_hat| up to 0.82); the first order at t = 0 under a step load
+PHYSICAL_FIRST_ORDER_GRID = {"e1": axis(0.2, 1.0, 0.1), "e2": axis(0.2, 2.0, 0.1), "eps_hat": axis(-1.0, 1.0, 0.05),
+                             "angles": 13}
+#: the scalars stored for every physical first-order view: the first order against the zero order of the same e1
+#: (ratios of the approach, the peak pressure and the semi-axes along x1 and x2), and its estimated error
+PHYSICAL_SCALARS = ("delta", "peak", "axis_1", "axis_2", "estimate")
+_PHYSICAL_FIRST_ORDER_FILE = "explorer-physical-first-order"
+
+
+def physical_first_order_tables(grid=PHYSICAL_FIRST_ORDER_GRID, progress=None) -> dict:
+    """The first order at the instant of a step load, in the variables of :meth:`cartilage.physical.Joint.model`
+    (mu = 1, F = 1, eps = eps_hat), for the physical explorer: arrays indexed ``[eps_hat, e1, e2, ...]``.
+
+    At t = 0 the memory term is empty, so the dimensionless first order depends on e1, e2 and eps_hat alone, and its
+    lengths scale with the zero order's as the joint's length scale (F/mu)^(1/6) does: the explorer multiplies the
+    stored ratios by its own zero-order closed form. ``scalars``: :data:`PHYSICAL_SCALARS`; ``R``: the first-order
+    contour over the zero-order semi-axis b0 along x1 at the first quadrant's angles ``psi`` (``x1 = b0 R cos psi``,
+    ``x2 = b0 R sin psi / beta``, symmetric in both axes), with ``beta`` the first order's; ``status``
+    (:data:`STATUS`) and ``message`` (an index into ``messages``, -1 for none).
+    """
+    psi = np.linspace(0.0, 0.5 * np.pi, grid["angles"])
+    shape = (grid["eps_hat"].size, grid["e1"].size, grid["e2"].size)
+    out = {"R": np.full(shape + (psi.size,), np.nan), "beta": np.full(shape, np.nan),
+           "scalars": np.full(shape + (len(PHYSICAL_SCALARS),), np.nan), "status": np.zeros(shape, dtype=np.int8),
+           "message": np.full(shape, -1, dtype=np.int16), "messages": []}
+    load = StepLoad(1.0)
+    for i, e1 in enumerate(grid["e1"]):
+        zero = zero_order.solve(ContactModel(float(e1), 1.0, 1.0, 1.0), load, [0.0])
+        b0, delta0, peak0 = zero.b[0], zero.delta[0], zero.peak[0]
+        for a, eps in enumerate(grid["eps_hat"]):
+            for j, e2 in enumerate(grid["e2"]):
+                model = ContactModel(float(e1), float(e2), 1.0, 1.0, float(eps))
+                try:
+                    with warnings.catch_warnings():
+                        warnings.simplefilter("ignore", AccuracyWarning)  # the view reports the estimate itself
+                        sol = first_order.solve(model, load, [0.0])
+                except (ValidityError, ConvergenceError) as error:
+                    kind = "not converged" if isinstance(error, ConvergenceError) else "outside the model"
+                    text = f"{kind}: {error}"
+                    if text not in out["messages"]:
+                        out["messages"].append(text)
+                    out["message"][a, i, j] = out["messages"].index(text)
+                    out["status"][a, i, j] = 3 if kind == "not converged" else 2
+                    continue
+                beta, B = sol.beta[0], sol.B[0]
+                out["R"][a, i, j] = np.sqrt(B * zone.radius2(sol.beta, model.eps * sol.A, psi)[0]) / b0
+                axes = sol.semi_axes()[0]
+                out["beta"][a, i, j] = beta
+                out["scalars"][a, i, j] = [sol.delta[0] / delta0, sol.peak[0] / peak0, axes[0] / b0,
+                                           axes[1] / (b0 / zero.beta[0]), sol.error_estimate[0]]
+                out["status"][a, i, j] = 1 if sol.error_estimate[0] > first_order.ACCURACY_WARN else 0
+        if progress:
+            progress(f"physical explorer's first order: e1 = {e1:g} done")
+    return out | {"e1": grid["e1"], "e2": grid["e2"], "eps_hat": grid["eps_hat"], "psi": psi,
+                  "settings": {k: (v.tolist() if isinstance(v, np.ndarray) else v) for k, v in grid.items()}}
+
+
+def physical_first_order_view(tables: dict, e1: float, e2: float, eps_hat: float) -> dict:
+    """The physical explorer's first-order view, by the browser's lookup (js/physical.js): trilinear interpolation
+    in (eps_hat, e1, e2) between the eight table points around the setting, where the first order holds at all
+    eight. Returns ``status`` (:data:`STATUS`, or "outside the table"), ``text`` where there is no view (the
+    message of the first failing table point), else the ratios of :data:`PHYSICAL_SCALARS`, ``beta`` and ``R``
+    (the contour, as in :func:`physical_first_order_tables`)."""
+    where = []
+    for name, value in (("eps_hat", eps_hat), ("e1", e1), ("e2", e2)):
+        grid = np.asarray(tables[name], dtype=float)
+        if not grid[0] - 1e-9 <= value <= grid[-1] + 1e-9:
+            return {"status": "outside the table",
+                    "text": f"{name} = {value:.3g} is outside the explorer's first-order table ({grid[0]:g} to "
+                            f"{grid[-1]:g}): cartilage.physical.solve(..., order=1) computes it"}
+        f = (value - grid[0]) / (grid[1] - grid[0])
+        k = min(max(int(np.floor(f)), 0), grid.size - 2)
+        where.append((k, f - k))
+    status = np.asarray(tables["status"])
+    acc = 0.0
+    for corner in np.ndindex(2, 2, 2):
+        index = tuple(k + c for (k, _), c in zip(where, corner, strict=True))
+        if status[index] >= 2:
+            return {"status": STATUS[int(status[index])], "text": tables["messages"][int(tables["message"][index])]}
+        weight = np.prod([w if c else 1.0 - w for (_, w), c in zip(where, corner, strict=True)])
+        acc = acc + weight * np.concatenate([tables["scalars"][index], [tables["beta"][index]], tables["R"][index]])
+    n = len(PHYSICAL_SCALARS)
+    out = dict(zip(PHYSICAL_SCALARS, acc[:n], strict=True)) | {"beta": acc[n], "R": acc[n + 1:]}
+    return out | {"status": "doubtful" if out["estimate"] > first_order.ACCURACY_WARN else "valid"}
+
+
+def save_physical_first_order(tables: dict, folder=None) -> None:
+    """Store the physical explorer's first-order views: arrays in ``.npz``, inputs and messages in ``.json``."""
+    arrays = {k: v for k, v in tables.items() if isinstance(v, np.ndarray)}
+    store.write_npz(store.path(f"{_PHYSICAL_FIRST_ORDER_FILE}.npz", folder), **arrays)
+    meta = {"command": store.command(_PHYSICAL_FIRST_ORDER_FILE), "settings": tables["settings"],
+            "messages": tables["messages"],
+            "model": "ContactModel(e1, e2, 1, 1, eps_hat), StepLoad(1), t = 0; cartilage.first_order.solve"}
+    store.write_json(store.path(f"{_PHYSICAL_FIRST_ORDER_FILE}.json", folder), meta)
+
+
+def load_physical_first_order(folder=None) -> dict:
+    """The stored physical first-order views (see :func:`save_physical_first_order`)."""
+    tables = store.read_npz(_PHYSICAL_FIRST_ORDER_FILE, f"{_PHYSICAL_FIRST_ORDER_FILE}.npz", folder,
+                            keys=("status", "scalars", "R"))
+    meta = store.read_json(_PHYSICAL_FIRST_ORDER_FILE, f"{_PHYSICAL_FIRST_ORDER_FILE}.json", folder,
+                           keys=("messages", "settings"))
+    return tables | {"messages": meta["messages"], "settings": meta["settings"]}
+
+
+PHYSICAL_DATASET = store.register(store.Dataset(
+    _PHYSICAL_FIRST_ORDER_FILE, (f"{_PHYSICAL_FIRST_ORDER_FILE}.npz", f"{_PHYSICAL_FIRST_ORDER_FILE}.json"),
+    lambda progress=None: physical_first_order_tables(progress=progress), save_physical_first_order,
+    load_physical_first_order, "the physical explorer's first order at the instant of loading", "about 30 seconds"))
