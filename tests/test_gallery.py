@@ -17,7 +17,7 @@ def _png_size(data: bytes):
 def test_entries_are_the_chapters_figures_made_by_the_same_functions():
     book = gallery.chapter_figures()
     assert {e.label: (e.chapter, e.function) for e in gallery.ENTRIES} == book
-    assert len(gallery.ENTRIES) == len({e.label for e in gallery.ENTRIES}) == 26
+    assert len(gallery.ENTRIES) == len({e.label for e in gallery.ENTRIES})  # each label once (no count to keep)
 
 
 def test_gallery_page_is_up_to_date():

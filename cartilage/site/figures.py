@@ -57,6 +57,7 @@ __all__ = [
     "finite_strain_verification",
     "tangential_schematic",
     "biphasic_validation",
+    "creep_drainage",
     "biphasic_creep",
     "biphasic_profiles",
     "biphasic_errors",
@@ -799,6 +800,62 @@ def tangential_schematic(R: float = 2.5, h: float = 0.45, w0: float = 0.22, u0: 
     ax.axis("off")
     fig.text(0.5, 0.01, "dashed: the surface before loading; red: after it thinned and slid (not to scale).\n"
              "Above x the surface is lowered by w(x - u) = w - u w' + ...", ha="center", fontsize=10,
+             color="dimgrey")
+    return fig
+
+
+@_styled
+def creep_drainage(R: float = 2.0, h: float = 0.3, a: float = 1.3):
+    """Where the fluid goes (not to scale), the creep chapter's key idea: two layers pressed together in the zone
+    |x| < a, in one meridian section; their pressure drives the fluid along the layers towards the zone's edge. Top:
+    the thin-layer model, whose fluid flows only along the layers and crosses no surface, as if the surfaces beside
+    the zone were sealed. Bottom: a joint, whose surfaces beside the zone are free-draining (p = 0): fluid leaves
+    through them into the joint space just outside the edge, over about a layer thickness, and the layers creep
+    faster. Drawn from the parameters; nothing is computed."""
+    fig = Figure(figsize=(6.7, 7.4), layout="constrained")
+    axes = fig.subplots(2, 1)
+    x = np.linspace(-2.6, 2.6, 521)
+
+    def half_gap(s):  # the layers part beyond the zone's edge
+        return np.where(np.abs(s) < a, 0.0, (np.asarray(s) ** 2 - a**2) / (4 * R))
+
+    low, up = -half_gap(x), half_gap(x)  # layer 1's and layer 2's surfaces
+    flow = {"arrowstyle": "->", "color": "C2", "lw": 1.6}
+    for ax, free in zip(axes, (False, True), strict=True):
+        ax.fill_between(x, low - h - 0.3, low - h, color="#d9c7a7", lw=0)
+        ax.fill_between(x, low - h, low, color="#9ecae1", lw=0)
+        ax.fill_between(x, up, up + h, color="#c6dbef", lw=0)
+        ax.fill_between(x, up + h, up + h + 0.3, color="#e8dcc4", lw=0)
+        ax.plot([-a, a], [0, 0], color="C3", lw=3, solid_capstyle="butt")
+        style = {"color": "C0", "lw": 1.2, "ls": "--"} if free else {"color": "black", "lw": 3.0}
+        for side in (-1, 1):
+            part = side * x >= a
+            ax.plot(x[part], low[part], **style)
+            ax.plot(x[part], up[part], **style)
+            for z in (-0.5 * h, 0.5 * h):  # the flow along each layer, outwards, in the zone
+                ax.annotate("", (side * 0.95 * a, z), (side * 0.45 * a, z), arrowprops=flow)
+                if free:  # out through the free surface into the joint space, just beyond the edge
+                    ax.annotate("", (side * (a + 0.45), 0.0), (side * (a - 0.05), z),
+                                arrowprops=flow | {"connectionstyle": f"arc3,rad={-0.2 * side * np.sign(z)}"})
+                else:  # on along the layer, under the sealed surface
+                    end = a + 0.9
+                    ax.annotate("", (side * end, z + np.sign(z) * float(half_gap(end))), (side * (a + 0.05), z),
+                                arrowprops=flow | {"lw": 1.2, "ls": ":"})
+        ax.text(0, 0, "contact zone", color="C3", ha="center", va="center", fontsize=11,
+                bbox={"facecolor": "white", "edgecolor": "none", "pad": 1.5})
+        ax.text(0, -h - 0.15, "bone 1", fontsize=11, ha="center", va="center")
+        ax.text(0, h + 0.15, "bone 2", fontsize=11, ha="center", va="center")
+        ax.text(-2.1, 0, "joint space", fontsize=11, ha="center", va="center", color="dimgrey")
+        if free:
+            ax.set_title("a joint: free-draining surfaces beside the zone (p = 0)", fontsize=12)
+            ax.text(a + 0.15, -0.75, "fluid leaves into the joint space,\nabout one layer thickness\nbeside the edge",
+                    color="C2", fontsize=11, va="top")
+        else:
+            ax.set_title("the thin-layer model: no flux through the surfaces (sealed)", fontsize=12)
+            ax.text(a + 0.15, -0.75, "the fluid flows on\nalong the layers only", color="C2", fontsize=11, va="top")
+        ax.set(xlim=(-2.6, 2.6), ylim=(-1.5, 1.15), aspect="equal")
+        ax.axis("off")
+    fig.text(0.5, 0.005, "green: the fluid's flow; red: the contact zone (not to scale)", ha="center", fontsize=11,
              color="dimgrey")
     return fig
 

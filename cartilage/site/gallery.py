@@ -115,6 +115,7 @@ ENTRIES: tuple[Entry, ...] = (
           "rows, result = finite_strain.load()  # stored FE runs: python -m cartilage data finite-strain"),
     Entry("fig-surface-kinematics", "tangential", 'figures.surface_kinematics(result, strain=0.01, model="linear")',
           "rows, result = finite_strain.load()  # stored FE runs: python -m cartilage data finite-strain"),
+    Entry("fig-creep-drainage", "creep", "figures.creep_drainage()"),
     Entry("fig-biphasic-validation", "creep", "figures.biphasic_validation(validation, checks)", _BIPHASIC),
     Entry("fig-biphasic-creep-identical", "creep", 'figures.biphasic_creep(records, case="identical")', _CREEP),
     Entry("fig-biphasic-creep-unequal", "creep", 'figures.biphasic_creep(records, case="unequal")', _CREEP),
