@@ -10,10 +10,11 @@ value. Quantities above the noise are printed with :func:`significant` figures c
 from __future__ import annotations
 
 import re
+from html import escape
 
 import numpy as np
 
-__all__ = ["below", "significant", "table_html", "show_table", "parameters", "label"]
+__all__ = ["below", "significant", "table_html", "show_table", "show_notes", "parameters", "label"]
 
 
 def below(values, limit: float, what: str = "the value") -> str:
@@ -50,11 +51,25 @@ def table_html(header, rows, css: str = "table", caption: str | None = None) -> 
     return f'<table class="{css}">{top}<thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>'
 
 
-def show_table(header, rows, caption: str | None = None) -> None:
-    """Display :func:`table_html` in a notebook (the chapters' one way to show a table)."""
+def show_table(header, rows, caption: str | None = None, collapsed: str | None = None) -> None:
+    """Display :func:`table_html` in a notebook (the chapters' one way to show a table); with ``collapsed``, inside a
+    closed box of that title (the bookkeeping a reader may open: the numbers a chapter cites, as it computes them)."""
     from IPython.display import HTML, display
 
-    display(HTML(table_html(header, rows, caption=caption)))
+    html = table_html(header, rows, caption=caption)
+    display(HTML(_details(collapsed, html) if collapsed else html))
+
+
+def _details(title: str, html: str) -> str:
+    return f'<details class="bookkeeping"><summary>{escape(title)}</summary>{html}</details>'
+
+
+def show_notes(title: str, lines) -> None:
+    """Display ``lines`` (HTML) as a list inside a closed box titled ``title``: where stored results come from and
+    the command that regenerates them, out of the way of the teaching text."""
+    from IPython.display import HTML, display
+
+    display(HTML(_details(title, "<ul>" + "".join(f"<li>{line}</li>" for line in lines) + "</ul>")))
 
 
 def parameters(model) -> str:
