@@ -250,22 +250,34 @@ def first_order_counts(tables: dict) -> dict:
             "warn": f"{100 * first_order.ACCURACY_WARN:g}"}
 
 
+def _save_views(name: str, arrays: dict, tables: dict, model: str, folder=None) -> None:
+    """Store an explorer's views: ``arrays`` in ``<name>.npz``, the command, settings, messages and ``model`` (what was
+    solved, in words) in ``<name>.json``."""
+    store.write_npz(store.path(f"{name}.npz", folder), **arrays)
+    meta = {"command": store.command(name), "settings": tables["settings"], "messages": tables["messages"],
+            "model": model}
+    store.write_json(store.path(f"{name}.json", folder), meta)
+
+
+def _load_views(name: str, keys: tuple, folder=None) -> dict:
+    """An explorer's stored views (:func:`_save_views`): the arrays (``keys`` must be there), messages and settings."""
+    tables = store.read_npz(name, f"{name}.npz", folder, keys=keys)
+    meta = store.read_json(name, f"{name}.json", folder, keys=("messages", "settings"))
+    return tables | {"messages": meta["messages"], "settings": meta["settings"]}
+
+
 def save_first_order(tables: dict, folder=None) -> None:
     """Store the first-order views: arrays in ``explorer-first-order.npz``, inputs and messages in ``.json``."""
     # single precision, as the browser gets them (the views are drawings; the tests allow for it)
     arrays = {k: (v.astype(np.float32) if v.dtype == np.float64 and v.size > 1000 else v)
               for k, v in tables.items() if isinstance(v, np.ndarray)}
-    store.write_npz(store.path(f"{_FIRST_ORDER_FILE}.npz", folder), **arrays)
-    meta = {"command": store.command(_FIRST_ORDER_FILE), "settings": tables["settings"], "messages": tables["messages"],
-            "model": "ContactModel(e1, e2, mu, chi, eps), StepLoad(F); cartilage.first_order.solve (marching)"}
-    store.write_json(store.path(f"{_FIRST_ORDER_FILE}.json", folder), meta)
+    _save_views(_FIRST_ORDER_FILE, arrays, tables,
+                "ContactModel(e1, e2, mu, chi, eps), StepLoad(F); cartilage.first_order.solve (marching)", folder)
 
 
 def load_first_order(folder=None) -> dict:
     """The stored first-order views (see :func:`save_first_order`)."""
-    tables = store.read_npz(_FIRST_ORDER_FILE, f"{_FIRST_ORDER_FILE}.npz", folder, keys=("status",))
-    meta = store.read_json(_FIRST_ORDER_FILE, f"{_FIRST_ORDER_FILE}.json", folder, keys=("messages", "settings"))
-    return tables | {"messages": meta["messages"], "settings": meta["settings"]}
+    return _load_views(_FIRST_ORDER_FILE, ("status",), folder)
 
 
 # --------------------------------------------------------------------------- the physical explorer's values
@@ -413,20 +425,13 @@ def physical_first_order_view(tables: dict, e1: float, e2: float, eps_hat: float
 def save_physical_first_order(tables: dict, folder=None) -> None:
     """Store the physical explorer's first-order views: arrays in ``.npz``, inputs and messages in ``.json``."""
     arrays = {k: v for k, v in tables.items() if isinstance(v, np.ndarray)}
-    store.write_npz(store.path(f"{_PHYSICAL_FIRST_ORDER_FILE}.npz", folder), **arrays)
-    meta = {"command": store.command(_PHYSICAL_FIRST_ORDER_FILE), "settings": tables["settings"],
-            "messages": tables["messages"],
-            "model": "ContactModel(e1, e2, 1, 1, eps_hat), StepLoad(1), t = 0; cartilage.first_order.solve"}
-    store.write_json(store.path(f"{_PHYSICAL_FIRST_ORDER_FILE}.json", folder), meta)
+    _save_views(_PHYSICAL_FIRST_ORDER_FILE, arrays, tables,
+                "ContactModel(e1, e2, 1, 1, eps_hat), StepLoad(1), t = 0; cartilage.first_order.solve", folder)
 
 
 def load_physical_first_order(folder=None) -> dict:
     """The stored physical first-order views (see :func:`save_physical_first_order`)."""
-    tables = store.read_npz(_PHYSICAL_FIRST_ORDER_FILE, f"{_PHYSICAL_FIRST_ORDER_FILE}.npz", folder,
-                            keys=("status", "scalars", "R"))
-    meta = store.read_json(_PHYSICAL_FIRST_ORDER_FILE, f"{_PHYSICAL_FIRST_ORDER_FILE}.json", folder,
-                           keys=("messages", "settings"))
-    return tables | {"messages": meta["messages"], "settings": meta["settings"]}
+    return _load_views(_PHYSICAL_FIRST_ORDER_FILE, ("status", "scalars", "R"), folder)
 
 
 PHYSICAL_DATASET = store.register(store.Dataset(
