@@ -116,7 +116,7 @@ paper-data: $(STAMP)
 explorer-data: $(STAMP)
 	$(BIN)/python -m cartilage data explorer-first-order
 
-## preset-data: recompute the stored runs of the joint presets of the formulation chapter (~2 min)
+## preset-data: recompute the stored runs of the joint presets of the joints chapter (~2 min)
 preset-data: $(STAMP)
 	$(BIN)/python -m cartilage data presets
 

@@ -11,6 +11,7 @@ parts:
       - file: book/first-order
   - caption: Beyond the paper
     chapters:
+      - file: book/joints
       - file: book/verification
       - file: book/thin-layer
       - file: book/tangential

@@ -60,9 +60,9 @@ TANGENTIAL_SIGN = +1.0
 #:
 #: * ``"none"``: no term (eps = 0): the thin-layer model without tangential displacements;
 #: * ``"consistent"``: every term of first order in the strain that the exact gap gives,
-#:   ``-sum u_n . grad w_n`` (``symbolic.formulation.consistent_gap``): Phi~ = tau Phi, s = -1, so eps = tau and
-#:   e2 = e1 (tau: ``relations.consistent_weight``; exact for one layer, or two with equal creep rates
-#:   3 mu_n k_n / h_n^2, and at t = 0; otherwise the layers' instantaneous shares);
+#:   ``-sum u_n . grad w_n`` (``symbolic.formulation.consistent_gap``): Phi~ = ell_bar Phi, s = -1, so
+#:   eps = ell_bar and e2 = e1 (ell_bar: ``relations.consistent_weight``; exact for one layer, or two with equal
+#:   creep rates 3 mu_n k_n / h_n^2, and at t = 0; otherwise the layers' instantaneous shares);
 #: * ``"as printed"``: the paper's ``EqForPhi``, ``Phi^(n)(x + u_n)``: s = -1 with A~, B~ of ``TildePhi_Eq``;
 #: * ``"horizontal"``: ``Phi^(n)(x - u_n)``, horizontal surface displacements: s = +1 (:data:`TANGENTIAL_SIGN`).
 #:

@@ -14,8 +14,9 @@ Section 2 of the paper, with the corrections of the errata (``tests/test_physica
 * ``tangential(h, mu) = h^2 / (2 mu)``: ``u = -tangential grad P`` (``EqForU``);
 * ``gap_coefficient(R_a, R_b) = 1/(2 R_a) + 1/(2 R_b)``: A or B of ``Phi_Eq`` from the two bones' radii;
 * ``tangential_coefficient(t1, R1, t2, R2) = t1/(2 R1) + t2/(2 R2)``: A~ or B~ of ``TildePhi_Eq``;
-* ``consistent_weight(t1, c1, t2, c2) = (t1 c1 + t2 c2) / (c1 + c2)``: tau of the consistent kinematics, the
-  tangential weights t_n averaged with each layer's share c_n / (c1 + c2) of the normal displacement
+* ``consistent_weight(t1, c1, t2, c2) = (t1 c1 + t2 c2) / (c1 + c2)``: ell_bar of the consistent kinematics
+  (the book's symbol; the arguments t_n are the layers' ell_n = h_n^2 / 2 mu_n), the tangential weights averaged
+  with each layer's share c_n / (c1 + c2) of the normal displacement
   (``symbolic.formulation.consistent_gap``);
 * the zero-order closed form in a joint's terms (Section 4.1): ``beta0`` (``beta_0_sol``, rationalised),
   ``kappa`` (K F = kappa b0^6, from ``load`` and ``ee_2_0``), ``approach_factor`` (delta0 / b0^2, ``delta_0``)
@@ -66,8 +67,9 @@ def tangential_coefficient(t1, R1, t2, R2):
 
 
 def consistent_weight(t1, c1, t2, c2):
-    """tau = (t1 c1 + t2 c2) / (c1 + c2): the weight of -sum u_n . grad w_n in the gap, with u_n = -t_n grad P
-    (``EqForU``) and w_n the share c_n / (c1 + c2) of the layers' normal displacement (their compliances c_n)."""
+    """ell_bar = (t1 c1 + t2 c2) / (c1 + c2): the weight of -sum u_n . grad w_n in the gap, with u_n = -t_n grad P
+    (t_n: the book's ell_n = h_n^2 / 2 mu_n, ``EqForU``) and w_n the share c_n / (c1 + c2) of the layers' normal
+    displacement (their compliances c_n)."""
     return (t1 * c1 + t2 * c2) / (c1 + c2)
 
 

@@ -87,13 +87,13 @@ def test_the_traction_term_matches_a_numerical_solution_of_its_problem():
 
 
 def test_an_inclined_traction_thins_the_layer_as_derived():
-    """shear_thinning: a surface shear tau adds (h^2/2G)(1/r)(r tau)' to the compression (checked on tau = r^2, where
-    it is 3 h^2 r / 2G), and the inclined traction tau = p r / R gives (h^2 / 2 G R)(2 p + r p')."""
+    """shear_thinning: a surface shear T adds (h^2/2 mu_s)(1/r)(r T)' to the compression (checked on T = r^2, where
+    it is 3 h^2 r / 2 mu_s), and the inclined traction T = p r / R gives (h^2 / 2 mu_s R)(2 p + r p')."""
     from cartilage.symbolic.formulation import shear_thinning
 
     out = shear_thinning()
     s = out["symbols"]
-    r, h, G, R, p, tau = s["r"], s["h"], s["G"], s["R"], s["p"], s["tau"]
+    r, h, G, R, p, tau = s["r"], s["h"], s["mu_s"], s["R"], s["p"], s["T"]
     extra = out["compression"] - out["compression"].subs(tau, 0)
     assert sp.simplify(extra.subs(tau, r**2).doit() - 3 * h**2 * r / (2 * G)) == 0
     assert sp.simplify(out["inclined"] - h**2 / (2 * G * R) * (2 * p + r * sp.diff(p, r))) == 0

@@ -26,35 +26,98 @@ def test_gallery_page_is_up_to_date():
 
 def test_gallery_images_are_the_chapters_own(tmp_path):
     """The page refers to the images the build writes (no copy in the repository): one per entry, each the PNG its
-    chapter stores."""
-    paths = gallery.write_images(tmp_path)
-    assert [p.name for p in paths] == [f"{e.label}.png" for e in gallery.ENTRIES]
-    for e, path in zip(gallery.ENTRIES, paths, strict=True):
-        assert path.read_bytes() == gallery.stored_png(e.label)
+    chapter stores, and its narrow variant for a phone where the chapter stores one."""
+    paths = {p.name: p for p in gallery.write_images(tmp_path)}
+    expected = [f"{e.label}.png" for e in gallery.ENTRIES]
+    expected += [f"{e.label}-narrow.png" for e in gallery.ENTRIES if gallery.stored_narrow_png(e.label) is not None]
+    assert sorted(paths) == sorted(expected)
+    for e in gallery.ENTRIES:
+        assert paths[f"{e.label}.png"].read_bytes() == gallery.stored_png(e.label)
         assert f'src="{gallery.IMAGES}/{e.label}.png"' in gallery.page_text()
+        narrow = gallery.stored_narrow_png(e.label)
+        if narrow is not None:
+            assert paths[f"{e.label}-narrow.png"].read_bytes() == narrow
+            assert f'srcset="{gallery.IMAGES}/{e.label}-narrow.png"' in gallery.page_text()
 
 
-@pytest.mark.parametrize("label", [e.label for e in gallery.ENTRIES])
-def test_every_figure_is_the_one_its_chapter_stores(label):
-    """The gallery's code, run now, draws the figure the chapter stored when make notebooks last ran: the same size
-    in pixels and the same pixels. Measured here: no pixel differs. A figure function whose drawing changes fails:
-    one curve moved up by a pixel changes 0.1 to 0.6 % of the pixels (measured on fig-beta0, fig-approach and
-    fig-errors-delta); the allowance, 0.05 % of the pixels off by more than a quarter of full scale, is for
-    anti-aliasing that another machine's last bits may flip. And its smallest text is at least MIN_TEXT_PX (10 px)
-    high in the chapter's column at 1280 px (COLUMN_PX, which the browser test measures)."""
+def _same_pixels(fig, stored: bytes) -> None:
     from matplotlib import image
 
     from cartilage.site import figures
 
-    stored = image.imread(io.BytesIO(gallery.stored_png(label)))
-    buffer = io.BytesIO()
+    now = image.imread(io.BytesIO(figures.png(fig)))  # the chapters' inline figures: 100 dpi, cropped
+    before = image.imread(io.BytesIO(stored))
+    assert now.shape == before.shape, "the figure changed size: run make notebooks if that is intended"
+    off = (abs(now[..., :3] - before[..., :3]).max(axis=-1) > 0.25).mean()
+    assert off < 5e-4, f"{off:.2%} of the pixels differ from the chapter's figure"
+
+
+@pytest.mark.parametrize("label", [e.label for e in gallery.ENTRIES])
+def test_every_figure_is_the_one_its_chapter_stores(label):
+    """The gallery's code, run now, draws the figure the chapter stored when make notebooks last ran, and its narrow
+    variant (the panels stacked, for a phone) where it has one: the same size in pixels and the same pixels. Measured
+    here: no pixel differs. A figure function whose drawing changes fails: one curve moved up by a pixel changes 0.1
+    to 0.6 % of the pixels (measured on fig-beta0, fig-approach and fig-errors-delta); the allowance, 0.05 % of the
+    pixels off by more than a quarter of full scale, is for anti-aliasing that another machine's last bits may
+    flip."""
+    fig = gallery.make(label)
+    _same_pixels(fig, gallery.stored_png(label))
+    stored = gallery.stored_narrow_png(label)
+    assert (stored is None) == (fig.narrow_variant is None), "the narrow variant changed: run make notebooks"
+    if stored is not None:
+        _same_pixels(fig.narrow_variant(), stored)
+
+
+@pytest.mark.parametrize("label", [e.label for e in gallery.ENTRIES])
+def test_every_figure_is_readable_in_the_column_and_on_a_phone(label):
+    """Its smallest text is at least MIN_TEXT_PX (10 px) high in the chapter's column at 1280 px (COLUMN_PX, which
+    the browser test measures), and at least MIN_PHONE_TEXT_PX (8 px) in a phone's column (PHONE_COLUMN_PX, at a
+    412 px window), where the book shows the narrow variant if the figure has one."""
+    from cartilage.site import figures
+
     fig = gallery.make(label)
     assert figures.smallest_text_px(fig) >= figures.MIN_TEXT_PX, "text too small at reading size: narrow the figure"
-    fig.savefig(buffer, format="png", dpi=100, bbox_inches="tight")  # the chapters' inline figures
-    now = image.imread(io.BytesIO(buffer.getvalue()))
-    assert now.shape == stored.shape, "the figure changed size: run make notebooks if that is intended"
-    off = (abs(now[..., :3] - stored[..., :3]).max(axis=-1) > 0.25).mean()
-    assert off < 5e-4, f"{off:.2%} of the pixels differ from the chapter's figure"
+    phone = fig.narrow_variant() if fig.narrow_variant is not None else fig
+    px = figures.smallest_text_px(phone, figures.PHONE_COLUMN_PX)
+    assert px >= figures.MIN_PHONE_TEXT_PX, f"{px:.1f} px on a phone: give the figure a narrow variant or larger text"
+
+
+def test_smallest_text_scales_with_the_image_as_stored():
+    """smallest_text_px against a hand count: a 10-inch figure whose only text is 12 pt (12 * 100 / 72 = 16.67 px
+    at 100 dpi), shown in a 500-px column, is scaled by 500 / (its cropped PNG's width in pixels)."""
+    from matplotlib.figure import Figure
+    from matplotlib.lines import Line2D
+
+    from cartilage.site import figures
+
+    fig = Figure(figsize=(10.0, 2.0))
+    fig.add_artist(Line2D([0.0, 1.0], [0.5, 0.5]))  # across the whole figure: the crop keeps its width
+    fig.text(0.5, 0.2, "label", fontsize=12)
+    width = figures.png_size(figures.png(fig))[0]
+    assert width == pytest.approx(1000 + 2 * 10, abs=3)  # 10 inches at 100 dpi and the 0.1-inch pad each side
+    assert figures.smallest_text_px(fig, 500) == pytest.approx(12 * 100 / 72 * 500 / width, rel=1e-12)
+    assert figures.smallest_text_px(fig, 5000) == pytest.approx(12 * 100 / 72, rel=1e-12)  # never scaled up
+
+
+def test_a_figure_shows_its_narrow_variant_below_the_switch():
+    """The HTML of a figure with a narrow variant: a <picture> whose <source> is the narrow PNG for windows narrower
+    than NARROW_BELOW_PX, whose <img> is the figure itself, each with its text height in its own pixels."""
+    import base64
+    import re
+
+    from cartilage.site import figures
+
+    fig = gallery.make("fig-approach")
+    page = fig._repr_html_()
+    source = re.search(r'<source media="\(max-width: ([\d.]+)px\)" srcset="data:image/png;base64,([^"]+)">', page)
+    assert float(source.group(1)) < figures.NARROW_BELOW_PX
+    narrow = base64.b64decode(source.group(2))
+    assert figures.png_size(narrow)[0] < figures.png_size(figures.png(fig))[0]
+    assert narrow == figures.png(fig.narrow_variant())
+    assert float(re.search(r'data-text-px="([\d.]+)"', page).group(1)) == pytest.approx(11 * 100 / 72, abs=0.01)
+    assert 'data-text-px-narrow="' in page
+    single = gallery.make("fig-beta0")._repr_html_()
+    assert "<source" not in single and "data-text-px-narrow" not in single
 
 
 def test_command_makes_png_and_pdf_of_a_subset(tmp_path, capsys):

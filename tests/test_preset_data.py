@@ -201,9 +201,9 @@ def test_a_chapter_cites_each_reading_by_its_name(stored, notebook):
     from the stored runs as a number and compared to the printed digits (half a unit of the last printed digit): a
     chapter whose text names one reading cannot show another's numbers. The readings' numbers differ by far more than
     that (the horizontal reading's change of the approach has the other sign). A key whose ``what`` is not defined in
-    _by_reading fails, so that a new one is defined, not skipped. The formulation chapter also glues ``first_ref_*``
+    _by_reading fails, so that a new one is defined, not skipped. The joints chapter also glues ``first_ref_*``
     for all readings at once: the extremes over all of them."""
-    assert "formulation.ipynb" in CHAPTERS  # the selection finds the chapter that tabulates the presets
+    assert "joints.ipynb" in CHAPTERS  # the selection finds the chapter that tabulates the presets
     names = {"printed": "as printed", "consistent": "consistent", "horizontal": "horizontal"}
     glued = _glued(notebook)
     by = _by_reading(stored)
@@ -222,7 +222,7 @@ def test_a_chapter_cites_each_reading_by_its_name(stored, notebook):
         assert what in by[names[found[0]]], f"{notebook}: {key} names a reading; define {what!r} in _by_reading"
         values = by[names[found[0]]][what]
         check(key, text, {"min": min, "max": max}[end](values) if end else values)
-    if notebook == "formulation.ipynb":
+    if notebook == "joints.ipynb":
         assert {r for key in glued for r in names if r in key.split("_")} == set(names)  # it cites every reading
         for end, pick in (("min", min), ("max", max)):
             check(f"first_ref_{end}", glued[f"first_ref_{end}"],

@@ -12,8 +12,12 @@ all figures as PNG and PDF files with
 
 from __future__ import annotations
 
+import base64
 import functools
+import inspect
+import io
 import re
+import struct
 import warnings
 
 import matplotlib
@@ -61,6 +65,10 @@ __all__ = [
     "biphasic_creep",
     "biphasic_profiles",
     "biphasic_errors",
+    "BookFigure",
+    "picture",
+    "png",
+    "smallest_text_px",
 ]
 
 #: the width in CSS pixels of a chapter's figure at a 1280-pixel window (the cell output's column; measured by the
@@ -68,6 +76,15 @@ __all__ = [
 #: scaled down, and its text with it (:func:`smallest_text_px`, checked for every figure by tests/test_gallery.py)
 COLUMN_PX = 672
 MIN_TEXT_PX = 10.0
+#: the same on a phone: the column at a 412-pixel window (measured by the browser test), and the smallest text
+#: there. Below NARROW_BELOW_PX of window width the book shows a figure's narrow variant where it has one
+#: (:class:`BookFigure`): its panels stacked in one column NARROW_WIDTH inches wide, shown at 0.7 of their size
+PHONE_COLUMN_PX = 380
+MIN_PHONE_TEXT_PX = 8.0
+NARROW_BELOW_PX = 640
+NARROW_WIDTH = 5.2
+#: the resolution of the book's images (the chapters' inline figures): 100 pixels per inch, a point is 100/72 px
+DPI = 100
 #: the book's figure style: 11-12 pt, which at 100 dpi and at most 9.5 inches wide is 10.8 px or more in the column
 STYLE = {"font.size": 12, "axes.titlesize": 12, "axes.labelsize": 12, "legend.fontsize": 11,
          "legend.title_fontsize": 11, "xtick.labelsize": 11, "ytick.labelsize": 11, "lines.linewidth": 1.8}
@@ -76,24 +93,109 @@ LINESTYLES = ("-", "--", "-.", ":")
 MARKERS = ("o", "s", "^", "D", "v")
 
 
-def smallest_text_px(fig, column_px: float = COLUMN_PX) -> float:
-    """The height in CSS pixels of the figure's smallest text as a reader sees it in a column ``column_px`` wide:
-    the font size in points at the figure's dpi, scaled down with the figure where it is wider than the column."""
+class BookFigure(Figure):
+    """A figure of the book: a :class:`matplotlib.figure.Figure` that, in a notebook, shows as HTML (a ``<picture>``)
+    as well as PNG. A window narrower than :data:`NARROW_BELOW_PX` gets the figure's narrow variant where it has one
+    (``narrow_variant``: a function that draws it, set by the figure function's decorator for the functions with a
+    ``narrow`` parameter), a wider one the figure itself; each image carries the height of its smallest text in the
+    image's own pixels (``data-text-px``, ``data-text-px-narrow``), which the browser test scales to what a reader
+    sees."""
+
+    narrow_variant = None
+
+    def _repr_html_(self) -> str:
+        return picture(self)
+
+
+def png(fig) -> bytes:
+    """The figure as the chapters store it: PNG at :data:`DPI`, cropped to what is drawn (``bbox_inches="tight"``).
+
+    The layout is settled first: constrained layout places the panels anew at each drawing, and the first drawing of
+    a figure can differ from every later one by a pixel (measured: fig-first-order-contours is 951 px wide when first
+    drawn, 941 px from the second drawing on). A notebook draws a figure more than once (its HTML, then its PNG), so
+    the images are those of a settled layout, the same whichever drawing makes them."""
+    fig.draw_without_rendering()
+    buffer = io.BytesIO()
+    fig.savefig(buffer, format="png", dpi=DPI, bbox_inches="tight")
+    return buffer.getvalue()
+
+
+def png_size(data: bytes) -> tuple[int, int]:
+    """(width, height) in pixels of PNG ``data``, from its header."""
+    if data[:8] != b"\x89PNG\r\n\x1a\n":
+        raise ValueError("data: not a PNG image")
+    return struct.unpack(">II", data[16:24])
+
+
+def text_height(fig) -> float:
+    """The height in the image's own pixels (at :data:`DPI`) of the figure's smallest visible text."""
     from matplotlib.text import Text
 
-    width = fig.get_size_inches()[0] * fig.dpi
     sizes = [t.get_fontsize() for t in fig.findobj(Text) if t.get_visible() and t.get_text().strip()]
-    return min(sizes) * fig.dpi / 72 * min(1.0, column_px / width)
+    return min(sizes) * DPI / 72
+
+
+def smallest_text_px(fig, column_px: float = COLUMN_PX) -> float:
+    """The height in CSS pixels of the figure's smallest text as a reader sees it in a column ``column_px`` wide:
+    :func:`text_height`, scaled down with the image (:func:`png`, cropped as the book stores it) where the image is
+    wider than the column."""
+    width = png_size(png(fig))[0]
+    return text_height(fig) * min(1.0, column_px / width)
+
+
+def picture(fig) -> str:
+    """The HTML of a :class:`BookFigure`: a ``<picture>`` whose ``<source>`` is the narrow variant (for windows
+    narrower than :data:`NARROW_BELOW_PX`) where the figure has one, and whose ``<img>`` is the figure itself."""
+    def data(image: bytes) -> str:
+        return "data:image/png;base64," + base64.b64encode(image).decode("ascii")
+
+    wide = png(fig)
+    attributes = f'data-text-px="{text_height(fig):.2f}"'
+    source = ""
+    if fig.narrow_variant is not None:
+        narrow = fig.narrow_variant()
+        attributes += f' data-text-px-narrow="{text_height(narrow):.2f}"'
+        source = f'<source media="(max-width: {NARROW_BELOW_PX - 0.02}px)" srcset="{data(png(narrow))}">'
+    return f'<picture class="book-figure">{source}<img src="{data(wide)}" alt="" {attributes}></picture>'
+
+
+def _panels(narrow: bool, size, shape=(1, 1), *, panel_height: float = 3.0, **subplots):
+    """A :class:`BookFigure` of ``size`` inches and its panels, ``shape`` = (rows, columns) of them; for the narrow
+    variant (``narrow``) the same panels stacked in one column :data:`NARROW_WIDTH` inches wide, ``panel_height``
+    inches each (the axes come back in the same arrangement, so that the caller indexes them alike)."""
+    rows, cols = shape
+    if not narrow:
+        fig = BookFigure(figsize=size, layout="constrained")
+        return fig, fig.subplots(rows, cols, **subplots)
+    fig = BookFigure(figsize=(NARROW_WIDTH, panel_height * rows * cols + 0.6), layout="constrained")
+    if "width_ratios" in subplots or "height_ratios" in subplots:
+        raise ValueError("narrow: a figure with width_ratios or height_ratios has no stacked variant")
+    axes = fig.subplots(rows * cols, 1, **subplots)
+    return fig, (axes.reshape(rows, cols) if rows > 1 and cols > 1 else axes)
+
+
+def _ylabel(fig, axes, text: str, narrow: bool) -> None:
+    """The y label of panels that share it: on the first panel of a row, or once beside a stacked column."""
+    if narrow:
+        fig.supylabel(text, fontsize=STYLE["axes.labelsize"])
+    else:
+        axes[0].set(ylabel=text)
 
 
 def _styled(function):
-    """Draw a figure function's figure in :data:`STYLE` (tick labels are fixed too: they are made at draw time)."""
+    """Draw a figure function's figure in :data:`STYLE` (tick labels are fixed too: they are made at draw time). A
+    function with a ``narrow`` parameter draws its narrow variant when it is true; its figure knows how to draw that
+    variant (``BookFigure.narrow_variant``), with the same arguments."""
+    narrowable = "narrow" in inspect.signature(function).parameters
+
     @functools.wraps(function)
     def wrapper(*args, **kwargs):
         with matplotlib.rc_context(STYLE):
             fig = function(*args, **kwargs)
         for ax in fig.axes:
             ax.tick_params(labelsize=STYLE["xtick.labelsize"])
+        if narrowable and not kwargs.get("narrow"):
+            fig.narrow_variant = functools.partial(wrapper, *args, **kwargs, narrow=True)
         return fig
     return wrapper
 
@@ -102,7 +204,7 @@ def _styled(function):
 def beta0_curve(n: int = 200):
     """beta0 against e1 (``beta_0_sol``), with the small-e1 asymptote sqrt(3) e1 and the line beta0 = e1."""
     e1 = np.linspace(1e-3, 1.0, n)
-    fig = Figure(figsize=(5.5, 4.0), layout="constrained")
+    fig = BookFigure(figsize=(5.5, 4.0), layout="constrained")
     ax = fig.subplots()
     ax.plot(e1, zero_order.beta0(e1), label=r"$\beta_0(e_1)$")
     ax.plot(e1, np.sqrt(3) * e1, "--", lw=1, label=r"$\sqrt{3}\,e_1$ (small $e_1$)")
@@ -122,7 +224,7 @@ def growing_ellipse(model: ContactModel = cases.DEFAULT, load: PiecewiseLinearLo
                     times=(0.0, 1.0, 3.0, 10.0)):
     """The zero-order contact ellipse ``contact_0`` at several times."""
     sol = zero_order.solve(model, load, times)
-    fig = Figure(figsize=(5.5, 4.5), layout="constrained")
+    fig = BookFigure(figsize=(5.5, 4.5), layout="constrained")
     ax = fig.subplots()
     for k, (t, b) in enumerate(zip(sol.t, sol.b, strict=True)):
         ax.plot(*_ellipse(b, sol.beta[0]), LINESTYLES[k % 4], label=f"$t={t:g}$, $b_0={b:.3f}$")
@@ -133,16 +235,15 @@ def growing_ellipse(model: ContactModel = cases.DEFAULT, load: PiecewiseLinearLo
 
 @_styled
 def pressure_profiles(model: ContactModel = cases.DEFAULT, load: PiecewiseLinearLoad = cases.STEP,
-                      times=(0.0, 1.0, 3.0, 10.0), n: int = 301):
-    """P^(0) along the x1 and x2 axes at several times (``P_0_fin1``, ``P_0_fin2``)."""
+                      times=(0.0, 1.0, 3.0, 10.0), n: int = 301, narrow: bool = False):
+    """P^(0) along the x1 and x2 axes at several times (``P_0_fin1``, ``P_0_fin2``); ``narrow``: the panels stacked."""
     sol = zero_order.solve(model, load, times)
     b_max, beta = sol.b[-1], sol.beta[0]
     x1 = np.linspace(-1.05, 1.05, n) * b_max
     x2 = x1 / beta
     P1 = sol.pressure(x1, 0.0)
     P2 = sol.pressure(0.0, x2)
-    fig = Figure(figsize=(9.0, 3.8), layout="constrained")
-    axes = fig.subplots(1, 2, sharey=True)
+    fig, axes = _panels(narrow, (9.0, 3.8), (1, 2), sharey=True)
     for k, t in enumerate(sol.t):
         axes[0].plot(x1, P1[k], LINESTYLES[k % 4], label=f"$t={t:g}$")
         axes[1].plot(x2, P2[k], LINESTYLES[k % 4])
@@ -153,12 +254,12 @@ def pressure_profiles(model: ContactModel = cases.DEFAULT, load: PiecewiseLinear
 
 
 @_styled
-def approach_and_semi_axis(model: ContactModel = cases.DEFAULT, loads=None, t_max: float = 10.0, n: int = 400):
-    """delta0(t) (``delta_0``) and b0(t) (``b_0(t)``) for several load histories."""
+def approach_and_semi_axis(model: ContactModel = cases.DEFAULT, loads=None, t_max: float = 10.0, n: int = 400,
+                           narrow: bool = False):
+    """delta0(t) (``delta_0``) and b0(t) (``b_0(t)``) for several load histories; ``narrow``: the panels stacked."""
     loads = {"step": cases.STEP, "ramp and hold": cases.RAMP} if loads is None else loads
     t = np.linspace(0.0, t_max, n)
-    fig = Figure(figsize=(9.0, 3.6), layout="constrained")
-    axes = fig.subplots(1, 2)
+    fig, axes = _panels(narrow, (9.0, 3.6), (1, 2))
     for k, (name, load) in enumerate(loads.items()):
         sol = zero_order.solve(model, load, t)
         axes[0].plot(t, sol.delta, LINESTYLES[k % 4], label=name)
@@ -186,7 +287,7 @@ def zero_order_explorer(e1: float = ZERO["e1"], chi: float = ZERO["chi"], load: 
     x = np.linspace(-extent, extent, n)
     X1, X2 = np.meshgrid(x, x)
     P = sol.pressure(X1, X2)[0]
-    fig = Figure(figsize=(9.5, 4.0), layout="constrained")
+    fig = BookFigure(figsize=(9.5, 4.0), layout="constrained")
     axes = fig.subplots(1, 2)
     image = axes[0].pcolormesh(X1, X2, P, shading="auto", cmap="viridis")
     axes[0].plot(*_ellipse(b, beta), "w--", lw=1)
@@ -203,14 +304,15 @@ def zero_order_explorer(e1: float = ZERO["e1"], chi: float = ZERO["chi"], load: 
 
 @_styled
 def first_order_coefficients(model: ContactModel = cases.FIRST_ORDER,
-                             load: PiecewiseLinearLoad = cases.STEP, t_max: float = 10.0, n: int = 501):
+                             load: PiecewiseLinearLoad = cases.STEP, t_max: float = 10.0, n: int = 501,
+                             narrow: bool = False):
     """The shape of the first-order zone over time: eps a_ij b^4 (``Q1`` at the scale of the zone); the part of
     ``Q1`` that is not a multiple of (x1^2 + beta^2 x2^2)^2 = b^4 (1 - Q0)^2, which alone would change the zone's size
     but not its shape (a22 - 2 beta^2 a40 and a04 - beta^4 a40, at the same scale); and the estimated error of the
-    first-order approach (``error_estimate``: the identity delta01 missed) with the book's warning level."""
+    first-order approach (``error_estimate``: the identity delta01 missed) with the book's warning level.
+    ``narrow``: the panels stacked."""
     sol = first_order.solve(model, load, np.linspace(0.0, t_max, n))
-    fig = Figure(figsize=(9.5, 3.6), layout="constrained")
-    axes = fig.subplots(1, 3)
+    fig, axes = _panels(narrow, (9.5, 3.6), (1, 3))
     # a40 and a22 nearly coincide for this case: line style and marker tell them apart, and the middle panel
     # plots what makes them differ
     for k, (row, name) in enumerate(zip(model.eps * sol.A, ["a_{40}", "a_{22}", "a_{04}"], strict=True)):
@@ -232,7 +334,8 @@ def first_order_coefficients(model: ContactModel = cases.FIRST_ORDER,
     warn = 100 * first_order.ACCURACY_WARN
     axes[2].plot(sol.t, estimate)
     axes[2].axhline(warn, color="grey", ls=":", lw=1)
-    axes[2].text(sol.t[-1], warn, "where the book calls it doubtful", ha="right", va="bottom", color="grey")
+    axes[2].annotate("above this line the book\ncalls it doubtful", (sol.t[-1], warn), xytext=(0, -4),
+                     textcoords="offset points", ha="right", va="top", color="grey")
     axes[2].set(xlabel="$t$", ylabel="estimated error of the approach (%)",
                 ylim=(0, max(1.2 * estimate.max(), 1.1 * warn)))
     return fig
@@ -249,17 +352,17 @@ def _radial_deviation(sol, z, k, phi):
 
 @_styled
 def first_order_contours(model: ContactModel = cases.FIRST_ORDER,
-                         load: PiecewiseLinearLoad = cases.STEP, times=(0.0, 1.0, 10.0), magnify: float = 30.0):
+                         load: PiecewiseLinearLoad = cases.STEP, times=(0.0, 1.0, 10.0), magnify: float = 30.0,
+                         narrow: bool = False):
     """The first-order contour ``Q0 + eps Q1 = 0`` against the zero-order ellipse, and their radial difference.
 
     The two differ by a fraction of a per cent, invisible at true scale; the left panel draws the first-order contour
     with its radial departure from the ellipse multiplied by ``magnify`` (said in the title), the right panel the
-    departure itself, in per cent, at true scale."""
+    departure itself, in per cent, at true scale. ``narrow``: the panels stacked."""
     t = np.union1d(np.linspace(0.0, max(times), 401), times)
     sol = first_order.solve(model, load, t)
     z = zero_order.solve(ContactModel(model.e1, model.e2, model.mu, model.chi), load, t)
-    fig = Figure(figsize=(9.5, 4.2), layout="constrained")
-    axes = fig.subplots(1, 2)
+    fig, axes = _panels(narrow, (9.5, 4.2), (1, 2), panel_height=3.4)
     phi = np.linspace(0.0, np.pi / 2, 181)
     around = np.linspace(0.0, 2 * np.pi, 361)
     for i, time in enumerate(times):
@@ -286,19 +389,20 @@ def first_order_contours(model: ContactModel = cases.FIRST_ORDER,
 @_styled
 def eps_sensitivity(e1s=(0.3, 0.6, 1.0), e2s=(0.5, 1.0, 1.5), e1: float = 0.6, e2: float = 0.8, mu: float = 2.0,
                     chi: float = 1.0, load: PiecewiseLinearLoad = cases.STEP, eps=(-0.1, -0.05, 0.0, 0.05, 0.1),
-                    times=(0.0, 10.0)):
+                    times=(0.0, 10.0), narrow: bool = False):
     """Relative change of delta, b and beta against eps, first order over zero order.
 
     Top row: several e1 at e2 = ``e2``; bottom row: several e2 at e1 = ``e1`` (eps limited to |eps| <= 0.05
     there, where the larger e2 keeps the first-order zone a small perturbation). Solid: t = times[0]; dashed:
-    t = times[1].
+    t = times[1]. ``narrow``: the six panels stacked, the e1 family's three above the e2 family's.
     """
     from matplotlib.lines import Line2D
 
     t = np.linspace(0.0, max(times), 201)
-    fig = Figure(figsize=(9.5, 6.6), layout="constrained")
+    fig = BookFigure(figsize=(NARROW_WIDTH, 15.0) if narrow else (9.5, 6.6), layout="constrained")
     subfigs = fig.subfigures(2, 1)
-    axes = np.array([sub.subplots(1, 3, sharex=True) for sub in subfigs])
+    axes = np.array([sub.subplots(3, 1, sharex=True) if narrow else sub.subplots(1, 3, sharex=True)
+                     for sub in subfigs])
     rows = [[(e, e2) for e in e1s], [(e1, e) for e in e2s]]
     eps_rows = [np.array(eps), np.array([e for e in eps if abs(e) <= 0.05])]
     labels = [lambda a, b: f"$e_1={a:g}$", lambda a, b: f"$e_2={b:g}$"]
@@ -318,7 +422,8 @@ def eps_sensitivity(e1s=(0.3, 0.6, 1.0), e2s=(0.5, 1.0, 1.5), e1: float = 0.6, e
                    for i, (a, b) in enumerate(pairs)]
         handles += [Line2D([], [], color="grey", ls=style, label=f"$t={time:g}$")
                     for time, style in zip(times, ["-", "--"], strict=True)]
-        subfigs[row].legend(handles=handles, loc="outside right center")
+        subfigs[row].legend(handles=handles, loc="outside lower center" if narrow else "outside right center",
+                            ncols=3 if narrow else 1)
     return fig
 
 
@@ -332,7 +437,7 @@ def first_order_explorer(eps: float = FIRST["eps"], e1: float = FIRST["e1"], e2:
     sol = first_order.solve(cases.default(e1=e1, e2=e2, eps=eps), cases.STEP, grid)
     z = zero_order.solve(cases.default(e1=e1, e2=e2), cases.STEP, [t])
     k = grid.size - 1
-    fig = Figure(figsize=(9.5, 4.0), layout="constrained")
+    fig = BookFigure(figsize=(9.5, 4.0), layout="constrained")
     axes = fig.subplots(1, 2)
     x1, x2 = sol.boundary(241)
     axes[0].plot(x1[k], x2[k], label="first order")
@@ -353,12 +458,12 @@ def first_order_explorer(eps: float = FIRST["eps"], e1: float = FIRST["e1"], e2:
 
 
 @_styled
-def asymptotic_errors(data, quantity: str = "delta", early: int = 1, late: int = -1):
+def asymptotic_errors(data, quantity: str = "delta", early: int = 1, late: int = -1, narrow: bool = False):
     """Errors of the zero-order (dashed) and first-order (solid) approximations against eps, one panel per
-    gap shape, from the stored verification runs (:mod:`cartilage.studies.verification`)."""
+    gap shape, from the stored verification runs (:mod:`cartilage.studies.verification`); ``narrow``: the panels
+    stacked."""
     t = data["t"]
-    fig = Figure(figsize=(9.5, 4.4), layout="constrained")
-    axes = fig.subplots(1, len(verification.CASES), sharey=True)
+    fig, axes = _panels(narrow, (9.5, 4.4), (1, len(verification.CASES)), sharey=True, panel_height=2.8)
     series = [("step", early, "C0"), ("step", late, "C1"), ("ramp", late, "C2")]
     for ax, case in zip(axes, verification.CASES, strict=True):
         shown = []  # every error drawn in this panel, for placing the slope guides below them
@@ -384,13 +489,14 @@ def asymptotic_errors(data, quantity: str = "delta", early: int = 1, late: int =
         ax.set(title=title, xlabel=r"$\varepsilon$", xscale="log", xlim=(eps[0] / 1.2, eps[-1] * 1.2))
         ax.set_xticks(eps, labels=[f"{e:g}" for e in eps])
         ax.minorticks_off()
-    axes[0].set(ylabel=f"relative error of {quantity}")
+    _ylabel(fig, axes, f"relative error of {quantity}", narrow)
     handles = [Line2D([], [], color=color, lw=6, label=f"{load}, $t={t[k]:g}$") for load, k, color in series]
     handles += [Line2D([], [], color="black", ls="-", marker="s", label="first order"),
                 Line2D([], [], color="black", ls="--", marker="o", mfc="none", label="zero order"),
                 Line2D([], [], color="grey", ls=":", lw=1.2, label="slope 1"),
                 Line2D([], [], color="grey", ls="-.", lw=1.2, label="slope 2")]
-    fig.legend(handles=handles, loc="outside lower center", ncols=7, handlelength=2.2, columnspacing=1.0)
+    fig.legend(handles=handles, loc="outside lower center", ncols=2 if narrow else 7, handlelength=2.2,
+               columnspacing=1.0)
     return fig
 
 
@@ -408,7 +514,7 @@ def theta_effect(model: ContactModel = cases.FIRST_ORDER, load: PiecewiseLinearL
     f = first_order.solve(model, load, np.linspace(0.0, t_max, 10 * steps + 1))
     z = zero_order.solve(ContactModel(model.e1, model.e2, model.mu, model.chi), load, t)
     x1 = ref.grid.x1
-    fig = Figure(figsize=(9.0, 3.8), layout="constrained")
+    fig = BookFigure(figsize=(7.0, 3.8), layout="constrained")
     ax = fig.subplots()
     ax.plot(x1, (ref.P[-1, :, 0] - ref0.P[-1, :, 0]) / model.eps, "k.", ms=4, label="numerical reference")
     asym = (f.pressure(x1, 0.0, t=[t_max])[0] - z.pressure(x1, 0.0)[-1]) / model.eps
@@ -435,7 +541,7 @@ def gap_readings(R: float = 1.0, strain: float = 0.15, n: int = 201):
     Phi = lambda y: y * y / (2 * R)  # noqa: E731
     u = strain * x
     X = x / (1 + strain)  # the horizontal reading exactly: X + strain X = x
-    fig = Figure(figsize=(8.0, 3.6), layout="constrained")
+    fig = BookFigure(figsize=(7.0, 3.8), layout="constrained")
     ax = fig.subplots()
     ax.plot(x, -Phi(x), color="black", lw=2, label="undeformed; also $u$ along the surface")
     ax.plot(x, -Phi(x + u), "--", color="C3", label=r"printed: $z=-\Phi(x+u)$")
@@ -449,11 +555,11 @@ def gap_readings(R: float = 1.0, strain: float = 0.15, n: int = 201):
 
 
 @_styled
-def preset_contacts(data=None):
+def preset_contacts(data=None, narrow: bool = False):
     """The zero-order contact ellipse of each joint preset in millimetres, standing (solid, after 600 s) and
-    walking (dashed, at the peak), from the stored runs."""
+    walking (dashed, at the peak), from the stored runs. ``narrow``: the legend below the ellipses."""
     data = presets.load()["presets"] if data is None else data
-    fig = Figure(figsize=(8.0, 4.2), layout="constrained")
+    fig = BookFigure(figsize=(NARROW_WIDTH, 5.6) if narrow else (8.0, 4.2), layout="constrained")
     ax = fig.subplots()
     angle = np.linspace(0, 2 * np.pi, 200)
     joints = sorted({name.split(",")[0] for name in data}, key=list(dict.fromkeys(n.split(",")[0] for n in data)).index)
@@ -464,7 +570,10 @@ def preset_contacts(data=None):
             ax.plot(a1 * np.cos(angle), a2 * np.sin(angle), style, color=f"C{i}",
                     label=joint if activity == "standing" else None)
     ax.set(aspect="equal", xlabel="$x_1$ (mm), the more curved direction", ylabel="$x_2$ (mm)")
-    ax.legend(loc="center left", bbox_to_anchor=(1.02, 0.5), title="solid: standing\ndashed: walking")
+    if narrow:
+        fig.legend(loc="outside lower center", ncols=2, title="solid: standing, dashed: walking")
+    else:
+        ax.legend(loc="center left", bbox_to_anchor=(1.02, 0.5), title="solid: standing\ndashed: walking")
     return fig
 
 
@@ -479,7 +588,7 @@ def preset_effects(data=None):
     names = list(data)
     quantities = [("approach", "approach $\\delta_*$"), ("peak_pressure", "peak pressure"), ("area", "contact area")]
     changes = {r: presets.tangential_changes(data, reading=r) for r in presets.READINGS}
-    fig = Figure(figsize=(7.0, 8.4), layout="constrained")
+    fig = BookFigure(figsize=(7.0, 8.4), layout="constrained")
     axes = fig.subplots(len(quantities), 1, sharex=True)
     width = 0.8 / len(presets.READINGS)
     x = np.arange(len(names))
@@ -513,7 +622,7 @@ def physical_explorer(**values):
         warnings.simplefilter("ignore", physical.ValidityWarning)  # the view lists the limits it exceeds itself
         res = physical.solve(joint, load, [0.0, t], order=0)
     g = presets.groups(joint, load)
-    fig = Figure(figsize=(9.5, 4.0), layout="constrained")
+    fig = BookFigure(figsize=(9.5, 4.0), layout="constrained")
     ax, text = fig.subplots(1, 2, width_ratios=[1.4, 1])
     angle = np.linspace(0, 2 * np.pi, 200)
     for k, style in ((0, "--"), (1, "-")):
@@ -554,7 +663,7 @@ def identity_convergence(model: ContactModel = cases.IDENTITIES,
     runs = [reference.solve(model, load, t, nodes=n) for n in nodes] if runs is None else list(runs)
     res = [identities.residuals(r) for r in runs]
     printed = [identities.residuals(r, psi_j="printed")["rel1"][-1] for r in runs]
-    fig = Figure(figsize=(7.5, 4.5), layout="constrained")
+    fig = BookFigure(figsize=(7.0, 4.5), layout="constrained")
     ax = fig.subplots()
     # rel2a with N = 0 is rel1 itself: one curve for both
     shown = {"delta01": "delta01", "rel1": "rel1 (= rel2a, N = 0)", "rel2a_N1": "rel2a, N = 1",
@@ -576,15 +685,14 @@ def identity_convergence(model: ContactModel = cases.IDENTITIES,
 # --------------------------------------------------------------------------- thin layers (the peer)
 
 @_styled
-def thin_layer_errors(rows=None, e1s=(0.5, 0.7, 1.0), joints=None):
+def thin_layer_errors(rows=None, e1s=(0.5, 0.7, 1.0), joints=None, narrow: bool = False):
     """The thin-layer model's error at equal approach against ContactMechanics (three-dimensional, incompressible,
     bonded layer): |ratio - 1| for the force, the contact area and the peak pressure against h/b, log-log, with the
     leading power law C (h/b)^p fitted (with a first correction) on the four smallest h/b (dashed), and the joint
-    presets' h/b marked (dotted). From the stored comparison."""
+    presets' h/b marked (dotted). From the stored comparison. ``narrow``: the panels stacked."""
     rows = thin_layer.load()[0] if rows is None else rows
     joints = presets.thickness_ratios() if joints is None else joints
-    fig = Figure(figsize=(9.5, 3.8), layout="constrained")
-    axes = fig.subplots(1, 3, sharey=True)
+    fig, axes = _panels(narrow, (9.5, 3.8), (1, 3), sharey=True, panel_height=2.8)
     labels = {"force_ratio": "force: $F_{3D}/F_{thin} - 1$", "area_ratio": "area: $1 - A_{3D}/A_{thin}$",
               "peak_ratio": "peak: $p_{3D}/p_{thin} - 1$"}
     for ax, (q, title) in zip(axes, labels.items(), strict=True):
@@ -600,12 +708,12 @@ def thin_layer_errors(rows=None, e1s=(0.5, 0.7, 1.0), joints=None):
             if "standing" in name:
                 ax.axvline(hb, color="grey", lw=0.6, ls=":")
         ax.set(xlabel="$h/b$", title=title)
-    axes[0].set(ylabel="relative error of the thin-layer model")
+    _ylabel(fig, axes, "relative error of the thin-layer model", narrow)
     handles = [Line2D([], [], ls="none", marker=["o", "s", "^"][i], color=f"C{i}", ms=5, label=f"$e_1={e1:g}$")
                for i, e1 in enumerate(e1s)]
     handles += [Line2D([], [], ls="--", color="black", lw=0.8, label="fitted power law"),
                 Line2D([], [], ls=":", color="grey", lw=0.8, label="joint presets (standing)")]
-    fig.legend(handles=handles, loc="outside lower center", ncols=5)
+    fig.legend(handles=handles, loc="outside lower center", ncols=2 if narrow else 5)
     # preset names at the bottom of the last panel, staggered in height so that neighbours do not overlap
     ymin = axes[0].get_ylim()[0]
     standing = sorted((hb, name.split(",")[0]) for name, hb in joints.items() if "standing" in name)
@@ -622,14 +730,13 @@ _VARIANT_STYLE = {"with traction": ("-", "C1"), "consistent": ("--", "black"), "
 
 
 @_styled
-def tangential_changes(rows=None, h_over_a: float = 0.1):
+def tangential_changes(rows=None, h_over_a: float = 0.1, narrow: bool = False):
     """The change of the approach at equal force from the paper's kinematics without the tangential term (L0),
     over the mean strain, against the strain, for cases S and P: the finite-element formulations (markers; the
     h/a of the title filled, the others open) and each kinematic variant's first-order prediction (lines). From
-    the stored finite-element runs."""
+    the stored finite-element runs. ``narrow``: the panels stacked."""
     rows = finite_strain.load()[0] if rows is None else rows
-    fig = Figure(figsize=(9.5, 4.2), layout="constrained")
-    axes = fig.subplots(1, 2, sharey=True)
+    fig, axes = _panels(narrow, (9.5, 4.2), (1, 2), sharey=True, panel_height=3.4)
     for ax, case in zip(axes, finite_strain.CASES, strict=True):
         for model, (marker, colour, label) in _MODEL_STYLE.items():
             entries = finite_strain.changes(rows, model)
@@ -646,23 +753,23 @@ def tangential_changes(rows=None, h_over_a: float = 0.1):
             y = [finite_strain.predicted_change(case, variant, h_over_a, s)["approach"] / s for s in strains]
             ax.semilogx(strains, y, ls=ls, color=colour, lw=1.4)
         ax.axhline(0.0, color="lightgrey", lw=0.6, zorder=0)
-        ax.set(xlabel="mean strain $\\delta / h$", title=f"case {case}: {finite_strain.CASES[case]['title']}")
-    axes[0].set(ylabel="change of approach at equal force / strain")
+        ax.set(xlabel="mean strain $\\delta / h$", title=f"case {case}:\n{finite_strain.CASES[case]['title']}")
+    _ylabel(fig, axes, "change of approach at equal force / strain", narrow)
     handles = [Line2D([], [], ls="none", marker=m, color=c, ms=6, label=lab) for m, c, lab in _MODEL_STYLE.values()]
     handles += [Line2D([], [], ls=ls, color=c, lw=1.4, label=f"predicted: {v}") for v, (ls, c) in
                 _VARIANT_STYLE.items()]
-    fig.legend(handles=handles, loc="outside lower center", ncols=3)
+    fig.legend(handles=handles, loc="outside lower center", ncols=2 if narrow else 3)
     return fig
 
 
 @_styled
-def surface_kinematics(result=None, strain: float = 0.01, model: str = "linear"):
+def surface_kinematics(result=None, strain: float = 0.01, model: str = "linear", narrow: bool = False):
     """The finite-element surface displacement in the zone (h/a = 0.1) against the thin-layer relation ``EqForU``
     applied to the finite-element pressure, ``-(h^2 / 2G) dp/ds``: the component along the surface and the
-    horizontal one, over the approach, for cases S and P. From the stored finite-element runs."""
+    horizontal one, over the approach, for cases S and P. From the stored finite-element runs. ``narrow``: the
+    panels stacked."""
     result = finite_strain.load()[1] if result is None else result
-    fig = Figure(figsize=(9.5, 3.8), layout="constrained")
-    axes = fig.subplots(1, 2, sharey=True)
+    fig, axes = _panels(narrow, (9.5, 3.8), (1, 2), sharey=True, panel_height=3.2)
     for ax, case in zip(axes, finite_strain.CASES, strict=True):
         surface = next(s for s in result["surfaces"] if s["case"] == case and s["strain"] == strain
                        and s["model"] == model)
@@ -673,7 +780,7 @@ def surface_kinematics(result=None, strain: float = 0.01, model: str = "linear")
                 label="EqForU on the FE pressure")
         ax.set(xlabel="arc length / thin-layer radius $s/a$", title=f"case {case}, strain {strain:g}, {model}",
                xlim=(0, 1.2))
-    axes[0].set(ylabel="tangential displacement / approach")
+    _ylabel(fig, axes, "tangential displacement / approach", narrow)
     axes[0].legend(loc="upper left")
     return fig
 
@@ -684,10 +791,11 @@ def problem_schematic(R1: float = 3.0, R2: float = 5.0, h1: float = 0.35, h2: fl
     and R2 in units of the zone), each with its bonded cartilage layer of thickness h_n; the undeformed gap
     Phi(x1) between the layers' surfaces (``Phi_Eq``); the approach delta_* by which bone 2 has moved towards
     bone 1; the contact zone omega, where the two layers are pressed to a common surface (drawn halfway between
-    their undeformed positions); and the axes x1, z. Drawn from the parameters; nothing is computed."""
-    fig = Figure(figsize=(9.0, 5.0), layout="constrained")
+    their undeformed positions); and the axes x1, z. Drawn from the parameters; nothing is computed. Seven inches
+    wide with 12-point labels, so that a phone's column shows them 9 px high."""
+    fig = BookFigure(figsize=(7.0, 4.6), layout="constrained")
     ax = fig.subplots()
-    x = np.linspace(-2.6, 2.6, 521)
+    x = np.linspace(-2.4, 2.4, 481)
     s1 = -(x**2) / (2 * R1)  # layer 1's surface before loading, touching z = 0 at the apex
     s2 = x**2 / (2 * R2) - approach  # layer 2's surface before loading, moved down by the approach
     overlap = s2 < s1
@@ -700,33 +808,35 @@ def problem_schematic(R1: float = 3.0, R2: float = 5.0, h1: float = 0.35, h2: fl
     ax.fill_between(x, s2 + h2, s2 + h2 + 0.45, color="#e8dcc4", lw=0)
     ax.plot(x, s1, color="C0", lw=1.0, ls="--")
     ax.plot(x, x**2 / (2 * R2), color="C0", lw=1.0, ls=":")
-    for text, (xt, zt) in {"bone 1": (-2.1, -1.05), "layer 1": (-1.05, -0.42), "layer 2": (-1.5, 0.2),
-                           "bone 2": (-1.9, 0.82)}.items():
-        ax.text(xt, zt, text, fontsize=11, ha="center", va="center")
+    for text, (xt, zt) in {"bone 1": (-1.75, -1.05), "layer 1": (-1.0, -0.45), "layer 2": (-1.95, 0.3),
+                           "bone 2": (-1.7, 0.78)}.items():
+        ax.text(xt, zt, text, fontsize=12, ha="center", va="center")
     a = float(np.sqrt(approach / (1 / (2 * R1) + 1 / (2 * R2))))
     zc = float(common[len(x) // 2])
     ax.plot([-a, a], [zc, zc], color="C3", lw=3, solid_capstyle="butt")
-    ax.annotate("contact zone $\\omega$", (0.6 * a, zc), xytext=(1.3, -0.95), color="C3", fontsize=11,
-                arrowprops={"arrowstyle": "-", "color": "C3", "lw": 0.8})
-    xg = 2.0
+    ax.annotate("contact zone $\\omega$", (-0.6 * a, zc), xytext=(-0.55, -0.95), color="C3", fontsize=12,
+                ha="center", va="center", arrowprops={"arrowstyle": "-", "color": "C3", "lw": 0.8},
+                bbox={"facecolor": "#d9c7a7", "edgecolor": "none", "pad": 1.0})
+    xg = 1.95
     ax.annotate("", (xg, xg**2 / (2 * R2)), (xg, -(xg**2) / (2 * R1)),
                 arrowprops={"arrowstyle": "<->", "color": "black", "lw": 1.0, "shrinkA": 0, "shrinkB": 0})
-    ax.text(xg + 0.07, -0.15, "gap before\nloading\n$\\Phi(x_1)$", fontsize=11, va="center")
+    ax.text(xg + 0.07, -0.33, "gap $\\Phi(x_1)$\nbefore loading", fontsize=12, va="center")
     ax.annotate("", (-0.25, -approach), (-0.25, 0.0),
                 arrowprops={"arrowstyle": "->", "color": "black", "lw": 1.0, "shrinkA": 0, "shrinkB": 0})
-    ax.text(-0.32, 0.1, "approach $\\delta_*$", fontsize=11, ha="right")
-    xh = 1.5
-    ax.annotate("", (xh, -(xh**2) / (2 * R1) - h1), (xh, -(xh**2) / (2 * R1)),
-                arrowprops={"arrowstyle": "<->", "color": "C0", "lw": 0.9, "shrinkA": 0, "shrinkB": 0})
-    ax.text(xh + 0.06, -(xh**2) / (2 * R1) - h1 / 2, "$h_1$", color="C0", fontsize=11, va="center")
-    ax.annotate("", (2.55, 0.0), (-2.55, 0.0), arrowprops={"arrowstyle": "->", "color": "grey", "lw": 0.8})
-    ax.text(2.45, 0.05, "$x_1$", color="grey", fontsize=11)
+    ax.text(-0.32, 0.1, "approach $\\delta_*$", fontsize=12, ha="right")
+    for xh, top, h, name, colour in ((1.35, -(1.35**2) / (2 * R1), -h1, "h_1", "C0"),
+                                     (1.0, 1.0**2 / (2 * R2) - approach, h2, "h_2", "#3b6ea5")):
+        ax.annotate("", (xh, top + h), (xh, top),
+                    arrowprops={"arrowstyle": "<->", "color": colour, "lw": 0.9, "shrinkA": 0, "shrinkB": 0})
+        ax.text(xh + 0.06, top + h / 2, f"${name}$", color=colour, fontsize=12, va="center")
+    ax.annotate("", (2.35, 0.0), (-2.35, 0.0), arrowprops={"arrowstyle": "->", "color": "grey", "lw": 0.8})
+    ax.text(2.3, 0.06, "$x_1$", color="grey", fontsize=12, ha="right", va="bottom")
     ax.annotate("", (0.0, 1.0), (0.0, -1.2), arrowprops={"arrowstyle": "->", "color": "grey", "lw": 0.8})
-    ax.text(0.06, 0.92, "$z$", color="grey", fontsize=11)
-    ax.set(xlim=(-2.6, 2.9), ylim=(-1.45, 1.1), aspect="equal")
+    ax.text(0.06, 0.92, "$z$", color="grey", fontsize=12)
+    ax.set(xlim=(-2.4, 3.25), ylim=(-1.4, 1.05), aspect="equal")
     ax.axis("off")
-    fig.text(0.5, 0.01, "dashed, dotted: the layers' surfaces before loading, touching at the origin; not to scale",
-             ha="center", fontsize=10, color="dimgrey")
+    fig.text(0.5, 0.01, "dashed, dotted: the layers' surfaces before loading,\ntouching at the origin; not to scale",
+             ha="center", fontsize=11, color="dimgrey")
     return fig
 
 
@@ -738,7 +848,7 @@ def finite_strain_verification(rows=None, peer_rows=None):
     the slope 2 of the thin-layer error. From the stored runs."""
     rows = finite_strain.load()[0] if rows is None else rows
     peer_rows = thin_layer.load()[0] if peer_rows is None else peer_rows
-    fig = Figure(figsize=(7.0, 4.2), layout="constrained")
+    fig = BookFigure(figsize=(7.0, 4.2), layout="constrained")
     ax = fig.subplots()
     strain = min(finite_strain.STRAINS)
     for i, case in enumerate(finite_strain.CASES):
@@ -765,7 +875,7 @@ def tangential_schematic(R: float = 2.5, h: float = 0.45, w0: float = 0.22, u0: 
     by w (largest on the axis), its surface points slid outwards along the surface by u. The surface above a
     spatial point x is the one whose material came from X = x - u: it is lowered by w(x - u), not w(x), and the
     difference, -u w', is the consistent tangential term (``symbolic.formulation.consistent_gap``)."""
-    fig = Figure(figsize=(9.0, 4.4), layout="constrained")
+    fig = BookFigure(figsize=(7.0, 4.4), layout="constrained")
     ax = fig.subplots()
     x = np.linspace(-2.4, 2.4, 481)
     surface = -(x**2) / (2 * R)
@@ -786,21 +896,21 @@ def tangential_schematic(R: float = 2.5, h: float = 0.45, w0: float = 0.22, u0: 
     ax.plot([X], [zX], "o", color="black", ms=5)
     ax.annotate("", (x0, zx), (X, zX), arrowprops={"arrowstyle": "->", "color": "C2", "lw": 1.4,
                                                    "shrinkA": 3, "shrinkB": 0})
-    ax.text(X - 0.1, zX + 0.16, "material point $X = x - u$", ha="right", fontsize=11)
-    ax.text(x0 + 0.1, zx + 0.14, "slides by $u$ along the surface", color="C2", fontsize=11)
+    ax.text(X - 0.1, zX + 0.16, "material point $X = x - u$", ha="right", fontsize=12)
+    ax.text(x0 + 0.12, zx + 0.12, "slides by $u$\nalong the surface", color="C2", fontsize=12)
     ax.annotate("", (x0, zx - float(thinning(X))), (x0, zx),
                 arrowprops={"arrowstyle": "->", "color": "C3", "lw": 1.2, "shrinkA": 0, "shrinkB": 0})
-    ax.text(x0 + 0.08, zx - 0.6 * float(thinning(X)), "thinned by $w(x - u)$", color="C3", fontsize=11,
-            va="center")
+    ax.text(x0 - 0.08, zx - float(thinning(X)) - 0.04, "thinned by $w(x - u)$", color="C3", fontsize=12,
+            ha="right", va="top")
     ax.plot([x0, x0], [zx + 0.05, 0.45], color="grey", lw=0.6, ls=":")
-    ax.text(x0, 0.5, "spatial point $x$", color="grey", ha="center", fontsize=11)
-    ax.text(-2.2, -0.75, "layer", fontsize=11)
-    ax.text(-2.2, -1.45, "bone", fontsize=11)
-    ax.set(xlim=(-2.4, 2.8), ylim=(-1.75, 0.65), aspect="equal")
+    ax.text(x0, 0.5, "spatial point $x$", color="grey", ha="center", fontsize=12)
+    ax.text(-1.75, -0.84, "layer", fontsize=12, ha="center", va="center")
+    ax.text(-1.9, -1.38, "bone", fontsize=12, ha="center", va="center")
+    ax.set(xlim=(-2.4, 2.6), ylim=(-1.75, 0.65), aspect="equal")
     ax.axis("off")
-    fig.text(0.5, 0.01, "dashed: the surface before loading; red: after it thinned and slid (not to scale).\n"
-             "Above x the surface is lowered by w(x - u) = w - u w' + ...", ha="center", fontsize=10,
-             color="dimgrey")
+    fig.text(0.5, 0.01, "dashed: the surface before loading; red: after it thinned and slid\n"
+             "(not to scale). Above x the surface is lowered by w(x − u) = w − u w′ + …", ha="center",
+             fontsize=11, color="dimgrey")
     return fig
 
 
@@ -812,7 +922,7 @@ def creep_drainage(R: float = 2.0, h: float = 0.3, a: float = 1.3):
     the zone were sealed. Bottom: a joint, whose surfaces beside the zone are free-draining (p = 0): fluid leaves
     through them into the joint space just outside the edge, over about a layer thickness, and the layers creep
     faster. Drawn from the parameters; nothing is computed."""
-    fig = Figure(figsize=(6.7, 7.4), layout="constrained")
+    fig = BookFigure(figsize=(6.7, 7.4), layout="constrained")
     axes = fig.subplots(2, 1)
     x = np.linspace(-2.6, 2.6, 521)
 
@@ -864,24 +974,23 @@ _TOPS = {"free-draining": ("-", "C0", "FE, surfaces free-draining"), "sealed": (
 
 
 @_styled
-def biphasic_validation(rows=None, checks=None):
+def biphasic_validation(rows=None, checks=None, narrow: bool = False):
     """The biphasic peer against the exact confined-compression series: the creep of the loaded surface under a step
-    stress and the stress after a ramp displacement, against t / tau (FE markers, series lines), and the largest
-    error over the stored times against the number of time steps (32 elements), log-log, with slopes 1 and 2. From
-    the stored validation."""
+    stress and the stress after a ramp displacement, against t / T_h (T_h = h^2 / H_A k, the consolidation time; FE
+    markers, series lines), and the largest error over the stored times against the number of time steps (32
+    elements), log-log, with slopes 1 and 2. From the stored validation. ``narrow``: the panels stacked."""
     if rows is None:
         rows, _, checks = biphasic.load()
-    fig = Figure(figsize=(9.5, 3.7), layout="constrained")
-    axes = fig.subplots(1, 3)
+    fig, axes = _panels(narrow, (9.5, 3.7), (1, 3), panel_height=3.0)
     ts = np.geomspace(1e-3, 3.0, 200)
     panels = (("creep", biphasic_exact.creep(ts), "creep, step stress", "$u(t)/u(\\infty)$"),
               ("relaxation-ramp", biphasic_exact.ramp_relaxation(ts, biphasic.RAMP_TIME),
-               f"relaxation, ramp to {biphasic.RAMP_TIME:g}$\\tau$", "$\\sigma(t)\\,h/(H_A u_0)$"))
+               f"relaxation, ramp to {biphasic.RAMP_TIME:g}$T_h$", "$\\sigma(t)\\,h/(H_A u_0)$"))
     for ax, (test, series, title, ylabel) in zip(axes[:2], panels, strict=True):
         sel = [r for r in rows if r["test"] == test]
         ax.semilogx(ts, series, "-", color="black", lw=1.2, label="exact series")
         ax.semilogx([r["t_over_tau"] for r in sel], [r["fe"] for r in sel], "o", color="C0", ms=5, label="FE peer")
-        ax.set(xlabel="$t/\\tau$", ylabel=ylabel, title=title)
+        ax.set(xlabel="$t/T_h$", ylabel=ylabel, title=title)
     axes[0].legend(loc="upper left")
     conv = checks["convergence"]
     for i, (key, label) in enumerate((("creep/bdf2", "creep, BDF2"), ("creep/be", "creep, BE"),
@@ -904,14 +1013,15 @@ def _thin_curve(rec, t_over_Tc):
 
 
 @_styled
-def biphasic_creep(records=None, case="identical"):
+def biphasic_creep(records=None, case="identical", narrow: bool = False):
     """One case at both h/a: the approach and the contact radius over the zero order's at the full load's t = 0+,
     against t / T_c. The FE peer with the surfaces outside the zone free-draining (solid) and sealed (dashed); the
     zero order with the library's chi (black) and, for a step force, with the printed sum (grey, dotted). From the
-    stored runs."""
+    stored runs. ``narrow``: the four panels stacked, the two quantities of one h/a after each other."""
     records = biphasic_creep_runs.load()[1] if records is None else records
-    fig = Figure(figsize=(9.5, 6.4), layout="constrained")
-    axes = fig.subplots(2, 2, sharex=True)
+    fig, axes = _panels(narrow, (9.5, 6.4), (2, 2), sharex=not narrow, panel_height=2.7)
+    if narrow:  # stacked as h/a = first: approach, radius; h/a = second: approach, radius
+        axes = axes.reshape(2, 2).T
     ramp = biphasic_creep_runs.CASES[case][1]
     for j, hoa in enumerate(biphasic_creep_runs.H_OVER_A):
         runs = [r for r in records["runs"] if r["case"] == case and r["h_over_a"] == hoa]
@@ -938,22 +1048,25 @@ def biphasic_creep(records=None, case="identical"):
             axes[1, j].plot(tt, printed["a"], ":", color="grey", lw=1.6, label="zero order, printed sum")
         axes[0, j].set(title=f"$h/a = {hoa:g}$")
         axes[1, j].set(xlabel="$t/T_c$")
-    axes[0, 0].set(ylabel="approach $\\delta/\\delta_0(0^+)$")
-    axes[1, 0].set(ylabel="contact radius $a/a_0(0^+)$")
+        if narrow:
+            axes[0, j].set(xlabel="$t/T_c$")
+            axes[1, j].set(title=f"$h/a = {hoa:g}$")
+    for j in range(2 if narrow else 1):
+        axes[0, j].set(ylabel="approach $\\delta/\\delta_0(0^+)$")
+        axes[1, j].set(ylabel="contact radius $a/a_0(0^+)$")
     handles, labels = axes[0, 0].get_legend_handles_labels()
     fig.legend(handles, labels, loc="outside lower center", ncols=2)
     return fig
 
 
 @_styled
-def biphasic_profiles(records=None, case="identical", h_over_a=0.05, times=(0.0, 1.0, 3.0)):
+def biphasic_profiles(records=None, case="identical", h_over_a=0.05, times=(0.0, 1.0, 3.0), narrow: bool = False):
     """The contact pressure against r / a0 at a few t / T_c, over the zero order's centre pressure at t = 0+: the FE
     with the surfaces free-draining (solid) and sealed (dashed), and the zero order (black; ``P_0_fin2``). From the
-    stored runs."""
+    stored runs. ``narrow``: the panels stacked."""
     records = biphasic_creep_runs.load()[1] if records is None else records
     runs = [r for r in records["runs"] if r["case"] == case and r["h_over_a"] == h_over_a]
-    fig = Figure(figsize=(9.5, 3.7), layout="constrained")
-    axes = fig.subplots(1, len(times), sharey=True)
+    fig, axes = _panels(narrow, (9.5, 3.7), (1, len(times)), sharey=True, panel_height=2.6)
     layer2, ramp = biphasic_creep_runs.CASES[case]
     r = np.asarray(runs[0]["r_profile"])
     thin = biphasic_creep_runs.thin_layer(layer2, h_over_a, times, ramp, r=r)
@@ -966,20 +1079,19 @@ def biphasic_profiles(records=None, case="identical", h_over_a=0.05, times=(0.0,
             ax.plot(r / a0, np.asarray(rec["profiles"][i]) / p00, style, color=colour, label=label)
         ax.plot(r / a0, zero / p00, "-", color="black", lw=1.2, label="zero order")
         ax.set(xlabel="$r/a_0$", title="$t = 0^+$" if t == 0 else f"$t = {t:g}\\,T_c$", xlim=(0, r[-1] / a0))
-    axes[0].set(ylabel="contact pressure $p/p_0(0, 0^+)$")
+    _ylabel(fig, axes, "contact pressure $p/p_0(0, 0^+)$", narrow)
     axes[-1].legend(loc="upper right")
     return fig
 
 
 @_styled
-def biphasic_errors(rows=None, quantity="delta"):
+def biphasic_errors(rows=None, quantity="delta", narrow: bool = False):
     """The zero order's relative error in the approach (or the contact radius, ``quantity="a"``), thin / FE - 1 in %,
     against t / T_c and against t over layer 1's lateral drainage time a0^2 / (H_A k), log-linear, for every stored
     run (markers: the case; filled and dashed: free-draining, open and solid: sealed; colour: h/a), with the 5 % band
-    (dotted). From the stored runs."""
+    (dotted). From the stored runs. ``narrow``: the panels stacked."""
     rows = biphasic_creep_runs.load()[0] if rows is None else rows
-    fig = Figure(figsize=(9.5, 4.6), layout="constrained")
-    axes = fig.subplots(1, 2, sharey=True)
+    fig, axes = _panels(narrow, (9.5, 4.6), (1, 2), sharey=True, panel_height=3.2)
     for (c, case) in enumerate(biphasic_creep_runs.CASES):
         for j, hoa in enumerate(biphasic_creep_runs.H_OVER_A):
             for top in ("free-draining", "sealed"):
@@ -995,12 +1107,12 @@ def biphasic_errors(rows=None, quantity="delta"):
             ax.axhline(level, color="grey", lw=0.8, ls=":")
         ax.axhline(0, color="black", lw=0.6)
         ax.set(xlabel=xlabel)
-    axes[0].set(ylabel="zero order / FE − 1 (%), " + ("approach" if quantity == "delta" else "contact radius"))
+    _ylabel(fig, axes, "zero order / FE − 1 (%), " + ("approach" if quantity == "delta" else "contact radius"), narrow)
     handles = [Line2D([], [], ls="none", marker=MARKERS[c], color="black", mfc="none", ms=6, label=case)
                for c, case in enumerate(biphasic_creep_runs.CASES)]
     handles += [Line2D([], [], ls="-", color=f"C{j}", label=f"$h/a = {h:g}$")
                 for j, h in enumerate(biphasic_creep_runs.H_OVER_A)]
     handles += [Line2D([], [], ls="--", marker="o", color="grey", label="free-draining (filled)"),
                 Line2D([], [], ls="-", marker="o", mfc="none", color="grey", label="sealed (open)")]
-    fig.legend(handles=handles, loc="outside lower center", ncols=3)
+    fig.legend(handles=handles, loc="outside lower center", ncols=2 if narrow else 3)
     return fig

@@ -23,8 +23,8 @@ from pathlib import Path
 
 from .. import store
 
-__all__ = ["Entry", "ENTRIES", "BOOK", "entry", "make", "make_all", "captions", "stored_png", "write_images",
-           "page_text", "write_page", "check_request", "FORMATS", "IMAGES"]
+__all__ = ["Entry", "ENTRIES", "BOOK", "entry", "make", "make_all", "captions", "stored_png", "stored_narrow_png",
+           "write_images", "page_text", "write_page", "check_request", "FORMATS", "IMAGES"]
 
 #: the book's chapters
 BOOK = store.BOOK
@@ -79,9 +79,9 @@ _VERIFICATION = "data, _ = verification.load()  # stored runs: python -m cartila
 ENTRIES: tuple[Entry, ...] = (
     Entry("fig-problem", "formulation", "figures.problem_schematic()"),
     Entry("fig-gap-readings", "formulation", "figures.gap_readings(R=1.0, strain=0.15)"),
-    Entry("fig-preset-contacts", "formulation", 'figures.preset_contacts(data["presets"])',
+    Entry("fig-preset-contacts", "joints", 'figures.preset_contacts(data["presets"])',
           _PRESETS),
-    Entry("fig-preset-effects", "formulation", 'figures.preset_effects(data["presets"])',
+    Entry("fig-preset-effects", "joints", 'figures.preset_effects(data["presets"])',
           _PRESETS),
     Entry("fig-identity-convergence", "identities",
           "figures.identity_convergence(m, StepLoad(1.0), runs=runs.values())",
@@ -154,7 +154,8 @@ def check_request(labels, formats) -> None:
 
 
 def make_all(out, labels=None, formats=("png", "pdf"), dpi: int = 150, progress=print) -> list:
-    """Make the figures ``labels`` (default: all) and save each as ``out/<label>.<format>``; returns the paths.
+    """Make the figures ``labels`` (default: all) and save each as ``out/<label>.<format>``, and its narrow variant
+    (for a phone: :class:`cartilage.site.figures.BookFigure`) as ``out/<label>-narrow.<format>``; returns the paths.
     ``progress`` receives one line per figure (``None``: silent)."""
     formats = tuple(f.lower() for f in formats)
     check_request(labels, formats)
@@ -165,11 +166,13 @@ def make_all(out, labels=None, formats=("png", "pdf"), dpi: int = 150, progress=
     for i, e in enumerate(chosen, 1):
         start = time.perf_counter()
         fig = make(e.label)
-        for fmt in formats:
-            path = out / f"{e.label.removeprefix('fig-')}.{fmt}"
-            with store.replacing(path, binary=True) as f:  # whole or not at all
-                fig.savefig(f, format=fmt, dpi=dpi, bbox_inches="tight")  # as the chapters show it
-            paths.append(path)
+        variants = {"": fig} | ({"-narrow": fig.narrow_variant()} if getattr(fig, "narrow_variant", None) else {})
+        for suffix, figure in variants.items():
+            for fmt in formats:
+                path = out / f"{e.label.removeprefix('fig-')}{suffix}.{fmt}"
+                with store.replacing(path, binary=True) as f:  # whole or not at all
+                    figure.savefig(f, format=fmt, dpi=dpi, bbox_inches="tight")  # as the chapters show it
+                paths.append(path)
         if progress:
             progress(f"[{i:2d}/{len(chosen)}] {e.label:30s} {e.function:26s} {time.perf_counter() - start:5.1f} s"
                      f"  -> {out / e.label.removeprefix('fig-')}.{{{','.join(formats)}}}")
@@ -222,9 +225,26 @@ def stored_png(label: str, book=None) -> bytes:
     raise ValueError(f"{e.chapter}.ipynb stores no image for {label}: run make notebooks")
 
 
+def stored_narrow_png(label: str, book=None):
+    """The PNG of a figure's narrow variant (its panels stacked, for a phone) as its chapter notebook stores it, in
+    the ``<picture>`` of the cell's HTML output (:func:`cartilage.site.figures.picture`); None for a figure without
+    one."""
+    import re
+
+    e = entry(label)
+    for output in _figure_cells(e.chapter, book)[label].get("outputs", []):
+        page = output.get("data", {}).get("text/html")
+        if page:
+            page = "".join(page) if isinstance(page, list) else page
+            found = re.search(r'<source [^>]*srcset="data:image/png;base64,([^"]+)"', page)
+            return base64.b64decode(found.group(1)) if found else None
+    raise ValueError(f"{e.chapter}.ipynb stores no HTML for {label}: run make notebooks")
+
+
 def write_images(out) -> list:
-    """Write every figure's stored PNG (:func:`stored_png`) as ``out/<label>.png``, for the gallery page; the book's
-    Sphinx extension ``book/_ext/gallery_images.py`` calls it into the built book, so the page holds no copy."""
+    """Write every figure's stored PNG (:func:`stored_png`) as ``out/<label>.png``, and its narrow variant where it
+    has one as ``out/<label>-narrow.png``, for the gallery page; the book's Sphinx extension
+    ``book/_ext/gallery_images.py`` calls it into the built book, so the page holds no copy."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     paths = []
@@ -232,6 +252,11 @@ def write_images(out) -> list:
         path = out / f"{e.label}.png"
         path.write_bytes(stored_png(e.label))
         paths.append(path)
+        narrow = stored_narrow_png(e.label)
+        if narrow is not None:
+            path = out / f"{e.label}-narrow.png"
+            path.write_bytes(narrow)
+            paths.append(path)
     return paths
 
 
@@ -259,8 +284,6 @@ IMAGES = "../_static/gallery"
 def page_text(book=None) -> str:
     """The gallery page (``book/gallery.md``): a heading, the chapter's caption, the code per figure and the image
     the chapter stores, referred to in the built book (:data:`IMAGES`), not copied into the page."""
-    import html
-
     titles = {}
     for e in ENTRIES:
         nb = _notebook(e.chapter, book)
@@ -272,8 +295,22 @@ def page_text(book=None) -> str:
     for e in ENTRIES:
         parts.append(f"## {titles[e.chapter]}: `{e.function}`\n\n{{numref}}`{e.label}` of {{doc}}`{e.chapter}`. "
                      f"{caps[e.label]}\n\nMade by `cartilage.site.figures.{e.function}`:\n\n```python\n{e.code}\n```"
-                     f'\n\n<img src="{IMAGES}/{e.label}.png" alt="{html.escape(e.label)}" class="gallery-figure">')
+                     f"\n\n{_picture(e, book)}")
     return "\n\n".join(parts) + "\n"
+
+
+def _picture(e: Entry, book=None) -> str:
+    """The gallery's image of an entry: the chapter's stored figure, and on a phone its narrow variant if it has one
+    (the window width at which the chapters switch, :data:`cartilage.site.figures.NARROW_BELOW_PX`)."""
+    import html
+
+    from .figures import NARROW_BELOW_PX
+
+    img = f'<img src="{IMAGES}/{e.label}.png" alt="{html.escape(e.label)}" class="gallery-figure">'
+    if stored_narrow_png(e.label, book) is None:
+        return img
+    return (f'<picture><source media="(max-width: {NARROW_BELOW_PX - 0.02}px)" srcset="{IMAGES}/{e.label}-narrow.png">'
+            f"{img}</picture>")
 
 
 def write_page(path=None) -> Path:

@@ -271,7 +271,7 @@ def table_html(root=ROOT, path=None) -> str:
     parts = []
     for section, rows in rows_by_section.items():
         parts.append(f"<h3>Section {section}: {html.escape(titles[section])}</h3>\n"
-                     '<table class="table paper-equations"><thead><tr><th>printed</th><th>label</th>'
-                     "<th>where the book derives or uses it</th><th>status</th></tr></thead><tbody>\n"
-                     + "\n".join(rows) + "\n</tbody></table>")
+                     '<div class="table-box"><table class="table paper-equations"><thead><tr><th>printed</th>'
+                     "<th>label</th><th>where the book derives or uses it</th><th>status</th></tr></thead><tbody>\n"
+                     + "\n".join(rows) + "\n</tbody></table></div>")
     return "\n".join(parts)

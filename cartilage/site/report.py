@@ -14,7 +14,7 @@ from html import escape
 
 import numpy as np
 
-__all__ = ["below", "significant", "table_html", "show_table", "show_notes", "parameters", "label"]
+__all__ = ["below", "significant", "sci", "table_html", "show_table", "show_notes", "parameters", "label"]
 
 
 def below(values, limit: float, what: str = "the value") -> str:
@@ -38,17 +38,36 @@ def significant(value: float, noise: float, limit: float | None = None, digits: 
     return f"{value:.{digits - 1}e}"
 
 
+_SUPERSCRIPT = str.maketrans("-0123456789", "\u207b\u2070\u00b9\u00b2\u00b3\u2074\u2075\u2076\u2077\u2078\u2079")
+
+
+def sci(value: float, digits: int = 2) -> str:
+    """``value`` with ``digits`` significant figures as a reader writes it: ``5.6 × 10¹⁴``, ``4.1 × 10⁻⁴``, and
+    plainly (``2454``, ``0.42``) from 0.01 to 10 000, where a power of ten adds nothing; never ``5.6e+14``, which
+    a table cell may break after the ``e`` on a narrow screen."""
+    value = float(value)
+    if not np.isfinite(value):
+        raise ValueError(f"value: {value} is not a finite number")
+    if value == 0 or 0.01 <= abs(value) < 1e4:
+        return f"{float(f'{value:.{digits}g}'):g}"  # rounded to the figures, then without an exponent
+    mantissa, exponent = f"{value:.{digits - 1}e}".split("e")
+    return f"{mantissa} \u00d7 10{str(int(exponent)).translate(_SUPERSCRIPT)}"
+
+
 def table_html(header, rows, css: str = "table", caption: str | None = None) -> str:
     """An HTML table (the book's tables are HTML, never a Python repr): ``header`` a list of column titles,
     ``rows`` lists of cells already formatted as text (HTML allowed), as many as the titles; ``caption`` a line
-    above it."""
+    above it. The table keeps its rows and columns on every screen: it sits in a box (``div.table-box``) that scrolls
+    sideways where the table is wider than the column, with the caption above the box, as wide as the column
+    (book/_static/book.css)."""
     head = "".join(f"<th>{h}</th>" for h in header)
-    # each cell carries its column's title, which a phone shows before it (book/_static/book.css)
+    # each cell carries its column's title (for a reader's tools: the header may be scrolled out of view)
     labels = [re.sub(r"<[^>]+>", "", str(h)).replace('"', "&quot;") for h in header]
     body = "".join("<tr>" + "".join(f'<td data-label="{label}">{c}</td>' for label, c in zip(labels, row, strict=True))
                    + "</tr>" for row in rows)
-    top = f"<caption>{caption}</caption>" if caption else ""
-    return f'<table class="{css}">{top}<thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>'
+    top = f'<p class="table-caption">{caption}</p>' if caption else ""
+    return (f'{top}<div class="table-box"><table class="{css}"><thead><tr>{head}</tr></thead><tbody>{body}</tbody>'
+            "</table></div>")
 
 
 def show_table(header, rows, caption: str | None = None, collapsed: str | None = None) -> None:

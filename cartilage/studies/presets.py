@@ -1,5 +1,5 @@
 """Eight joints from the literature as physical inputs: the knee (healthy and osteoarthritic), the hip and the
-ankle, each standing (a held load) and walking (a ramp to the peak of stance). The formulation chapter tabulates
+ankle, each standing (a held load) and walking (a ramp to the peak of stance). The joints chapter tabulates
 them; their runs are stored in ``book/data/presets.json`` (data set "presets", ``python -m cartilage data presets``,
 minutes): order 0, the model without a tangential term (:data:`SUPPORTED`, what the tangential chapter's peer
 supports), and order 1 and the reference in each reading of the paper's tangential term (:data:`READINGS`), side by
@@ -266,10 +266,10 @@ def load(folder=None) -> dict:
 
 DATASET = store.register(store.Dataset(
     "presets", (FILE,), compute, save, load, "the joint presets at orders 0, 1 and the reference "
-    "(formulation chapter)", "about 3 minutes"))
+    "(joints chapter)", "about 3 minutes"))
 
 
-# --------------------------------------------------------------------------- what the formulation chapter cites
+# --------------------------------------------------------------------------- what the joints chapter cites
 
 def thickness_ratios(data: dict | None = None) -> dict:
     """h/b of each preset: the thicker layer over the shorter semi-axis at zero order, at the last reported time

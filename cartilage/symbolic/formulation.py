@@ -203,23 +203,23 @@ def evaluate_steps(definitions: dict, values: dict) -> dict:
 def tangential_first_order():
     """The effect of a kinematic term in the gap of one incompressible elastic thin layer, to first order (sympy).
 
-    Axisymmetric, at the elastic instant: the layer's compression ``w = -c Lap p`` with ``c = h^3 / 3G``
-    (``EqForW`` with ``m_inf``), its surface's outward tangential displacement ``-t p'`` with ``t = h^2 / 2G``
+    Axisymmetric, at the elastic instant: the layer's compression ``w = -c Lap p`` with ``c = h^3 / 3 mu_s``
+    (``EqForW`` with ``m_inf``), its surface's outward tangential displacement ``-ell p'`` with ``ell = h^2 / 2 mu_s``
     (``EqForU``), and a gap closed by ``w`` less ``kappa r`` times that displacement (``EqForPhi`` with a
     kinematic coefficient kappa: the curvature that the displacement moves the point across), in the zone r < a::
 
-        -c (p'' + p'/r) = delta - A r^2 + kappa t r p',   p(a) = p'(a) = 0.
+        -c (p'' + p'/r) = delta - A r^2 + kappa ell r p',   p(a) = p'(a) = 0.
 
     The zero-order solution is ``p0 = A (a^2 - r^2)^2 / 16 c`` with ``a^2 = 2 delta / A``; the first-order one
-    solves the same equation with ``kappa t r p0'`` as a source. At equal force F = 2 pi int p r dr the relative
+    solves the same equation with ``kappa ell r p0'`` as a source. At equal force F = 2 pi int p r dr the relative
     changes of approach, contact radius and peak pressure are coefficients times ``kappa delta / (A h)``, returned
     by name (``approach``, ``contact_radius``, ``peak_pressure``), with the steps (``p0``, ``p1``, ``delta_of_a``,
     ``force_of_a``).
     """
     r, a, A, c, d, lam, h, kappa = sp.symbols("r a A c delta lambda h kappa", positive=True)
     lead = A * (a**2 - r**2) ** 2 / (16 * c)  # p0 once p0'(a) = 0 (a^2 = 2 delta / A)
-    out = _first_order_at_equal_force(lam * c * r * sp.diff(lead, r), lam, r, a, A, c, d)  # lambda = kappa t / c
-    # lambda = kappa t / c = 3 kappa / 2h and a0^2 = 2 delta / A: per unit kappa delta / (A h)
+    out = _first_order_at_equal_force(lam * c * r * sp.diff(lead, r), lam, r, a, A, c, d)  # lambda = kappa ell / c
+    # lambda = kappa ell / c = 3 kappa / 2h and a0^2 = 2 delta / A: per unit kappa delta / (A h)
     unit = {lam: 3 * kappa / (2 * h), out["a0"]: sp.sqrt(2 * d / A)}
     per = kappa * d / (A * h)
     return {**{q: sp.simplify((out[q] * lam).subs(unit) / per) for q in ("approach", "contact_radius",
@@ -236,18 +236,21 @@ def consistent_gap():
     inversion x0 = X + lam (...) and the expansion are algebraic. Returns the first- and second-order coefficients
     of the height at x0 (``first``, ``second``) and the second-order one where the surface is level
     (``second_level``, Phi' = 0), in the symbols ``Phi0, Phi1, Phi2`` (Phi and its derivatives at x0), ``u0, u1``,
-    ``w0, w1``.
+    ``w0, w1`` (the keys of ``symbols``), which print as the text writes them: Phi, Phi', Phi'', u, u', w, w'.
 
     The result: first order ``w sqrt(1 + Phi'^2)`` (a displacement along the surface moves it along itself); second
-    order, on a level surface, ``-u w' + Phi'' u^2 / 2``. With a thin layer's fields (u = -t grad P, ``EqForU``;
+    order, on a level surface, ``-u w' + Phi'' u^2 / 2``. With a thin layer's fields (u = -ell grad P with
+    ell = h^2 / 2 mu_s, ``EqForU``;
     w of the size of the approach, over the zone a) the first of these is of relative size the strain, the second
     of the strain squared: to first order in the strain the height is ``-Phi + w - u . grad w``, and summed over the
     two layers, with each layer's share w_n = f_n w of the normal displacement and grad w = grad Phi in the zone,
-    the contact condition reads ``delta_* + w = Phi + sum u_n . grad w_n = Phi - tau grad Phi . grad P`` with
-    ``tau = sum t_n f_n`` (``relations.consistent_weight``): the paper's sign s = -1 with Phi~ = tau Phi.
+    the contact condition reads ``delta_* + w = Phi + sum u_n . grad w_n = Phi - ell_bar grad Phi . grad P`` with
+    ``ell_bar = sum ell_n f_n`` (``relations.consistent_weight``): the paper's sign s = -1 with Phi~ = ell_bar Phi.
     """
     lam, d = sp.symbols("lam d", real=True)  # d = X - x0
-    P0, P1, P2, u0, u1, w0, w1 = sp.symbols("Phi0 Phi1 Phi2 u0 u1 w0 w1", real=True)
+    # named as the text writes them (sympy prints a symbol's name as it is): Phi and its derivatives at x0, u, w
+    P0, P1, P2, u0, u1, w0, w1 = (sp.Symbol(name, real=True) for name in
+                                  ("\\Phi", "\\Phi'", "\\Phi''", "u", "u'", "w", "w'"))
     Phi = P0 + P1 * d + P2 * d**2 / 2
     u, w = u0 + u1 * d, w0 + w1 * d
     slope = sp.diff(Phi, d)
@@ -268,16 +271,16 @@ def consistent_gap():
 def shear_thinning():
     """The extra thinning of a bonded incompressible thin layer under a surface shear traction (sympy).
 
-    Axisymmetric lubrication balance ``G u_zz = p'`` across the layer 0 < z < h (z from the bone), bonded, u(0) = 0,
-    now with a shear traction tau(r) on its surface, ``G u_z(h) = tau`` (outwards positive). Incompressibility
-    gives the compression ``(1/r) (r int_0^h u dz)'``. Returns ``u_top`` and ``compression``: the pressure's
-    ``-(h^3/3G) Lap p`` (``EqForW``) plus ``(h^2/2G) (1/r)(r tau)'``; and ``inclined``, that extra term for the
-    traction of a frictionless contact whose normal is inclined by r/R to the layer's (tau = p r / R):
-    ``(h^2 / 2G R) (2 p + r p')``.
+    Axisymmetric lubrication balance ``mu_s u_zz = p'`` across the layer 0 < z < h (z from the bone), bonded,
+    u(0) = 0, now with a shear traction T(r) on its surface, ``mu_s u_z(h) = T`` (outwards positive).
+    Incompressibility gives the compression ``(1/r) (r int_0^h u dz)'``. Returns ``u_top`` and ``compression``: the
+    pressure's ``-(h^3/3 mu_s) Lap p`` (``EqForW``) plus ``(h^2/2 mu_s) (1/r)(r T)'``; and ``inclined``, that extra
+    term for the traction of a frictionless contact whose normal is inclined by r/R to the layer's (T = p r / R):
+    ``(h^2 / 2 mu_s R) (2 p + r p')``. ``symbols``: ``r, h, mu_s, R, p, T``.
     """
-    r, z, h, G, R = sp.symbols("r z h G R", positive=True)
-    p, tau = sp.Function("p")(r), sp.Function("tau")(r)
-    slope, shear = sp.symbols("slope shear")  # p'(r) and tau(r), constants across the layer
+    r, z, h, G, R = sp.symbols("r z h mu_s R", positive=True)  # G: the solid's shear modulus mu_s
+    p, tau = sp.Function("P")(r), sp.Function("T")(r)  # the contact pressure P (as in EqForW), the shear T
+    slope, shear = sp.symbols("slope shear")  # p'(r) and T(r), constants across the layer
     u = sp.Function("u")
     profile = sp.dsolve(sp.Eq(G * u(z).diff(z, 2), slope), u(z), ics={u(0): 0, u(z).diff(z).subs(z, h): shear / G})
     profile = sp.expand(profile.rhs.subs({slope: p.diff(r), shear: tau}))
@@ -285,18 +288,19 @@ def shear_thinning():
     compression = sp.expand(sp.diff(r * flux, r) / r)
     inclined = sp.expand(compression.subs(tau, p * r / R).doit() - compression.subs(tau, 0).doit())
     return {"u_top": sp.simplify(profile.subs(z, h)), "compression": compression, "inclined": sp.simplify(inclined),
-            "symbols": {"r": r, "h": h, "G": G, "R": R, "p": p, "tau": tau}}
+            "symbols": {"r": r, "h": h, "mu_s": G, "R": R, "p": p, "T": tau}}
 
 
 def traction_first_order():
-    """The effect of a zero-order term ``mu p`` in the thin-layer contact problem, to first order in mu (sympy).
+    """The effect of a zero-order term ``gamma p`` in the thin-layer contact problem, to first order in gamma (sympy).
 
-    ``-c (p'' + p'/r) + mu p = delta - A r^2`` in the zone, p(a) = p'(a) = 0: what remains of the inclined traction
-    (:func:`shear_thinning`) once its ``r p'`` part has cancelled the kinematic term of :func:`tangential_first_order`
-    (for one layer against a rigid body, mu = 2 t / R). Returns the relative changes at equal force of approach,
-    contact radius and peak pressure per unit ``mu a0^2 / c`` (a0^2 = 2 delta / A).
+    ``-c (p'' + p'/r) + gamma p = delta - A r^2`` in the zone, p(a) = p'(a) = 0: what remains of the inclined
+    traction (:func:`shear_thinning`) once its ``r p'`` part has cancelled the kinematic term of
+    :func:`tangential_first_order` (for one layer against a rigid body, gamma = 2 ell / R, ell = h^2 / 2 mu_s).
+    Returns the relative changes at equal force of approach, contact radius and peak pressure per unit
+    ``gamma a0^2 / c`` (a0^2 = 2 delta / A).
     """
-    r, a, A, c, d, mu = sp.symbols("r a A c delta mu", positive=True)
+    r, a, A, c, d, mu = sp.symbols("r a A c delta gamma", positive=True)
     lead = A * (a**2 - r**2) ** 2 / (16 * c)
     out = _first_order_at_equal_force(-mu * lead, mu, r, a, A, c, d)
     unit = out["a0"] ** 2 / c

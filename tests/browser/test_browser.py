@@ -35,6 +35,8 @@ import sys  # noqa: E402
 sys.path.insert(0, str(ROOT / "tests"))
 import slider_units  # noqa: E402 (tests/slider_units.py: the sliders' units as their labels state them)
 
+from cartilage.site.figures import MIN_PHONE_TEXT_PX, MIN_TEXT_PX  # noqa: E402 (the least text in the column, on a phone)
+
 # BOOK_HTML: another built book (a copy with freshly rendered explorers, say); by default the one of make book
 BUILD = Path(os.environ.get("BOOK_HTML", ROOT / "_build" / "html"))
 CHROMIUM = os.environ.get("CHROMIUM", "/usr/bin/chromium")
@@ -176,17 +178,40 @@ if (document.documentElement.scrollWidth > width) out.push("page scrollWidth " +
 const article = document.querySelector("article.bd-article") || document.querySelector("main");
 if (article) {
   const right = article.getBoundingClientRect().right + 1;
-  for (const el of article.querySelectorAll("img, mjx-container, table, .static-explorer, div.math")) {
+  const boxed = "div.table-box, .pst-scrollable-table-container";  // a table scrolls inside its box: measure the box
+  for (const el of article.querySelectorAll(`img, mjx-container, table, .static-explorer, div.math, ${boxed}`)) {
+    if (el.tagName === "TABLE" && el.parentElement.closest(boxed)) continue;
     const box = el.getBoundingClientRect();
     if (box.width > 0 && box.right > right) out.push(el.tagName + " ends at " + Math.round(box.right) + " > " + right);
   }
-  for (const el of article.querySelectorAll("div.math, mjx-container[display='true'], .cell_output img")) {
+  for (const el of article.querySelectorAll("div.math, mjx-container[display='true'], .cell_output img, "
+                                            + "div.cell_input pre, div.cell_output pre")) {
     if (el.scrollWidth > el.clientWidth + 1) {
       out.push(el.tagName + " scrolls: " + el.scrollWidth + " > " + el.clientWidth); }
   }
 }
 return out;
 """
+
+
+#: every chapter figure (cartilage.site.figures.BookFigure: a <picture> whose images carry the height of their
+#: smallest text in their own pixels) as shown: its label, whether the narrow variant is shown, the text in CSS px
+_FIGURE_TEXT = """
+return [...document.querySelectorAll("article .cell_output img")].filter(i => i.getClientRects().length).map(img => {
+  const picture = img.closest("picture.book-figure"), source = picture && picture.querySelector("source");
+  const narrow = Boolean(source) && img.currentSrc === source.srcset;
+  const own = picture ? parseFloat(narrow ? img.dataset.textPxNarrow : img.dataset.textPx) : NaN;
+  const label = (img.closest("figure") || {}).id || img.closest(".cell").id || "?";
+  return [label, narrow, own * img.getBoundingClientRect().width / img.naturalWidth];
+});
+"""
+
+
+def _assert_readable(shown, least: float, page: str, width: int) -> None:
+    """Every figure's smallest text, as shown, at least ``least`` CSS px (a figure without its text height, not a
+    BookFigure, fails: nobody measured it)."""
+    small = [(label, narrow, round(px, 1)) for label, narrow, px in shown if not px >= least]
+    assert not small, f"{page} at {width} px: figure text below {least:g} px (label, narrow variant, px): {small}"
 
 
 @pytest.mark.parametrize("page", _pages() or ["index.html"])
@@ -213,6 +238,7 @@ def test_page(browser, site, page):
     foreign = [u for u in requests if urlparse(u).scheme in ("http", "https", "ws", "wss")
                and urlparse(u).hostname != "127.0.0.1"]
     assert not foreign, f"{page} requests other hosts: {foreign}"
+    figures_shown = browser.execute_script(_FIGURE_TEXT)
     overflow = browser.execute_script(_OVERFLOW)
     assert not overflow, f"{page} is wider than its column at {WIDTH} px: {overflow[:5]}"
     # the same page at a phone's width (emulated: a desktop window cannot be narrower than 500 px): the page does
@@ -223,10 +249,20 @@ def test_page(browser, site, page):
     try:
         _frames(browser)  # the new layout
         width, wide = browser.execute_script(
-            "const W = window.innerWidth; return [[document.documentElement.scrollWidth, W], "
-            "[...document.querySelectorAll('article table, article img')]"
+            "const W = window.innerWidth, boxed = 'div.table-box, .pst-scrollable-table-container';"
+            "return [[document.documentElement.scrollWidth, W], "
+            "[...document.querySelectorAll(`article table, article img, article ${boxed}`)]"
+            ".filter(e => !(e.tagName === 'TABLE' && e.parentElement.closest(boxed)))"
             ".filter(e => e.getBoundingClientRect().right > W + 1)"
             ".map(e => e.tagName + ' ' + Math.round(e.getBoundingClientRect().right))];")
+        # tables keep their rows (a row is a row, not a stack of cards) and a caption is as wide as the column
+        tables = browser.execute_script(
+            "return [[...document.querySelectorAll('article table tr')]"
+            "  .filter(r => getComputedStyle(r).display !== 'table-row').length,"
+            " [...document.querySelectorAll('article p.table-caption')]"
+            "  .filter(c => c.getBoundingClientRect().width < 0.9 * c.parentElement.getBoundingClientRect().width)"
+            "  .map(c => c.textContent.slice(0, 40))];")
+        phone_figures = browser.execute_script(_FIGURE_TEXT)
         # equations wider than a phone scroll inside their box, with a visible cue (book.css: a shadow at the edge
         # they continue past); one without the cue is cut off without a sign
         scrolling, uncued = browser.execute_script(
@@ -241,6 +277,9 @@ def test_page(browser, site, page):
     assert width[0] <= width[1], f"{page} scrolls sideways at {PHONE} px: scrollWidth {width[0]} > {width[1]}"
     assert not wide, f"{page}: wider than the phone's screen at {PHONE} px: {wide}"
     assert not uncued, f"{page}: equations cut off at {PHONE} px without a cue: {uncued}"
+    assert tables == [0, []], f"{page}: at {PHONE} px table rows not shown as rows, or narrow captions: {tables}"
+    _assert_readable(figures_shown, MIN_TEXT_PX, page, WIDTH)
+    _assert_readable(phone_figures, MIN_PHONE_TEXT_PX, page, PHONE)
     print(f"{page}: {scrolling} displayed equations scroll inside their box at {PHONE} px")
 
 
@@ -763,13 +802,23 @@ def test_the_physical_explorer_keeps_its_plot_in_view_on_a_phone(browser, site, 
         browser.execute_cdp_cmd("Emulation.clearDeviceMetricsOverride", {})
 
 
-def test_figures_are_shown_at_the_width_their_text_was_sized_for(browser, site):
-    """A chapter's figure is shown COLUMN_PX wide at 1280 px (or at its own width if narrower): the width for which
-    cartilage.site.figures sizes the figures' text to 10 px or more (tests/test_gallery.py)."""
+def test_phones_get_the_narrow_figures(browser, site):
+    """At 412 px a figure with a narrow variant shows it (its panels stacked), and at 1280 px the figure itself, at
+    the column's width or its own: the sizes for which cartilage.site.figures sizes the text (tests/test_gallery.py)."""
     from cartilage.site.figures import COLUMN_PX
 
     _open(browser, urljoin(site, "book/first-order.html"))
+    wide = browser.execute_script(_FIGURE_TEXT)
     shown = browser.execute_script(
-        "return [...document.querySelectorAll('article .cell_output img')].map(i => [i.naturalWidth, i.clientWidth]);")
-    assert shown
-    assert all(abs(width - min(natural, COLUMN_PX)) <= 1 for natural, width in shown), (COLUMN_PX, shown)
+        "return [...document.querySelectorAll('article figure img')].map(i => [i.naturalWidth, i.clientWidth]);")
+    assert shown and all(abs(width - min(natural, COLUMN_PX)) <= 1 for natural, width in shown), (COLUMN_PX, shown)
+    browser.execute_cdp_cmd("Emulation.setDeviceMetricsOverride",
+                            {"width": PHONE, "height": 900, "deviceScaleFactor": 1, "mobile": True})
+    try:
+        _frames(browser, 3)
+        narrow = browser.execute_script(_FIGURE_TEXT)
+    finally:
+        browser.execute_cdp_cmd("Emulation.clearDeviceMetricsOverride", {})
+    assert [n for _, n, _ in wide] == [False] * len(wide)
+    stacked = dict((label, n) for label, n, _ in narrow)
+    assert stacked["fig-first-order-coefficients"] and stacked["fig-eps-sensitivity"], narrow
