@@ -68,9 +68,34 @@ def test_no_stored_output_prints_round_off(notebook):
     assert not found, "\n".join(found)
 
 
+def test_numbers_in_tables_are_written_as_a_reader_writes_them():
+    """report.sci against hand-written values: a power of ten with superscripts and no-break spaces outside 0.01 to
+    10 000, plain figures inside; a value that is not a number is refused."""
+    from cartilage.site import report
+
+    nb = "\u00a0"
+    assert report.sci(5.6e14) == f"5.6{nb}×{nb}10¹⁴"
+    assert report.sci(4.08e-4, 3) == f"4.08{nb}×{nb}10⁻⁴"
+    assert report.sci(-4.53e-12) == f"-4.5{nb}×{nb}10⁻¹²"
+    assert report.sci(2454) == "2500" and report.sci(2454, 4) == "2454" and report.sci(0.421) == "0.42"
+    assert report.sci(0.0) == "0"
+    with pytest.raises(ValueError, match="value"):
+        report.sci(float("nan"))
+
+
+def test_a_table_keeps_its_caption_above_its_scrolling_box():
+    """report.table_html: the caption before the box that scrolls (div.table-box), the table inside it."""
+    from cartilage.site import report
+
+    html = report.table_html(["a"], [["1"]], caption="what the table shows")
+    assert html.index('<p class="table-caption">what the table shows</p>') < html.index('<div class="table-box">')
+    assert html.index('<div class="table-box">') < html.index("<table") and html.endswith("</table></div>")
+    assert "<caption>" not in html
+
+
 def test_tables_are_html_with_their_titles_on_every_cell():
-    """report.table_html: one header cell per title, each body cell labelled with its title (shown on a phone,
-    where the header is hidden), tags stripped from the label; a row of the wrong length is refused."""
+    """report.table_html: one header cell per title, each body cell labelled with its title (for a reader's tools,
+    the header may be scrolled out of view), tags stripped from the label; a row of the wrong length is refused."""
     from cartilage.site import report
 
     html = report.table_html(["F/F<sub>thin</sub>", "case"], [["1.04", "P"]])

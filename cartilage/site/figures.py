@@ -79,7 +79,7 @@ MIN_TEXT_PX = 10.0
 #: the same on a phone: the column at a 412-pixel window (measured by the browser test), and the smallest text
 #: there. Below NARROW_BELOW_PX of window width the book shows a figure's narrow variant where it has one
 #: (:class:`BookFigure`): its panels stacked in one column NARROW_WIDTH inches wide, shown at 0.7 of their size
-PHONE_COLUMN_PX = 380
+PHONE_COLUMN_PX = 364
 MIN_PHONE_TEXT_PX = 8.0
 NARROW_BELOW_PX = 640
 NARROW_WIDTH = 5.2
@@ -514,7 +514,7 @@ def theta_effect(model: ContactModel = cases.FIRST_ORDER, load: PiecewiseLinearL
     f = first_order.solve(model, load, np.linspace(0.0, t_max, 10 * steps + 1))
     z = zero_order.solve(ContactModel(model.e1, model.e2, model.mu, model.chi), load, t)
     x1 = ref.grid.x1
-    fig = BookFigure(figsize=(7.0, 3.8), layout="constrained")
+    fig = BookFigure(figsize=(6.5, 3.8), layout="constrained")
     ax = fig.subplots()
     ax.plot(x1, (ref.P[-1, :, 0] - ref0.P[-1, :, 0]) / model.eps, "k.", ms=4, label="numerical reference")
     asym = (f.pressure(x1, 0.0, t=[t_max])[0] - z.pressure(x1, 0.0)[-1]) / model.eps
@@ -541,7 +541,7 @@ def gap_readings(R: float = 1.0, strain: float = 0.15, n: int = 201):
     Phi = lambda y: y * y / (2 * R)  # noqa: E731
     u = strain * x
     X = x / (1 + strain)  # the horizontal reading exactly: X + strain X = x
-    fig = BookFigure(figsize=(7.0, 3.8), layout="constrained")
+    fig = BookFigure(figsize=(6.5, 3.8), layout="constrained")
     ax = fig.subplots()
     ax.plot(x, -Phi(x), color="black", lw=2, label="undeformed; also $u$ along the surface")
     ax.plot(x, -Phi(x + u), "--", color="C3", label=r"printed: $z=-\Phi(x+u)$")
@@ -588,7 +588,7 @@ def preset_effects(data=None):
     names = list(data)
     quantities = [("approach", "approach $\\delta_*$"), ("peak_pressure", "peak pressure"), ("area", "contact area")]
     changes = {r: presets.tangential_changes(data, reading=r) for r in presets.READINGS}
-    fig = BookFigure(figsize=(7.0, 8.4), layout="constrained")
+    fig = BookFigure(figsize=(6.5, 8.4), layout="constrained")
     axes = fig.subplots(len(quantities), 1, sharex=True)
     width = 0.8 / len(presets.READINGS)
     x = np.arange(len(names))
@@ -663,7 +663,7 @@ def identity_convergence(model: ContactModel = cases.IDENTITIES,
     runs = [reference.solve(model, load, t, nodes=n) for n in nodes] if runs is None else list(runs)
     res = [identities.residuals(r) for r in runs]
     printed = [identities.residuals(r, psi_j="printed")["rel1"][-1] for r in runs]
-    fig = BookFigure(figsize=(7.0, 4.5), layout="constrained")
+    fig = BookFigure(figsize=(6.5, 4.5), layout="constrained")
     ax = fig.subplots()
     # rel2a with N = 0 is rel1 itself: one curve for both
     shown = {"delta01": "delta01", "rel1": "rel1 (= rel2a, N = 0)", "rel2a_N1": "rel2a, N = 1",
@@ -791,9 +791,9 @@ def problem_schematic(R1: float = 3.0, R2: float = 5.0, h1: float = 0.35, h2: fl
     and R2 in units of the zone), each with its bonded cartilage layer of thickness h_n; the undeformed gap
     Phi(x1) between the layers' surfaces (``Phi_Eq``); the approach delta_* by which bone 2 has moved towards
     bone 1; the contact zone omega, where the two layers are pressed to a common surface (drawn halfway between
-    their undeformed positions); and the axes x1, z. Drawn from the parameters; nothing is computed. Seven inches
+    their undeformed positions); and the axes x1, z. Drawn from the parameters; nothing is computed. 6.5 inches
     wide with 12-point labels, so that a phone's column shows them 9 px high."""
-    fig = BookFigure(figsize=(7.0, 4.6), layout="constrained")
+    fig = BookFigure(figsize=(6.5, 4.0), layout="constrained")
     ax = fig.subplots()
     x = np.linspace(-2.4, 2.4, 481)
     s1 = -(x**2) / (2 * R1)  # layer 1's surface before loading, touching z = 0 at the apex
@@ -848,7 +848,7 @@ def finite_strain_verification(rows=None, peer_rows=None):
     the slope 2 of the thin-layer error. From the stored runs."""
     rows = finite_strain.load()[0] if rows is None else rows
     peer_rows = thin_layer.load()[0] if peer_rows is None else peer_rows
-    fig = BookFigure(figsize=(7.0, 4.2), layout="constrained")
+    fig = BookFigure(figsize=(6.5, 4.2), layout="constrained")
     ax = fig.subplots()
     strain = min(finite_strain.STRAINS)
     for i, case in enumerate(finite_strain.CASES):
@@ -875,7 +875,7 @@ def tangential_schematic(R: float = 2.5, h: float = 0.45, w0: float = 0.22, u0: 
     by w (largest on the axis), its surface points slid outwards along the surface by u. The surface above a
     spatial point x is the one whose material came from X = x - u: it is lowered by w(x - u), not w(x), and the
     difference, -u w', is the consistent tangential term (``symbolic.formulation.consistent_gap``)."""
-    fig = BookFigure(figsize=(7.0, 4.4), layout="constrained")
+    fig = BookFigure(figsize=(6.5, 4.4), layout="constrained")
     ax = fig.subplots()
     x = np.linspace(-2.4, 2.4, 481)
     surface = -(x**2) / (2 * R)

@@ -42,7 +42,8 @@ _SUPERSCRIPT = str.maketrans("-0123456789", "\u207b\u2070\u00b9\u00b2\u00b3\u207
 
 
 def sci(value: float, digits: int = 2) -> str:
-    """``value`` with ``digits`` significant figures as a reader writes it: ``5.6 × 10¹⁴``, ``4.1 × 10⁻⁴``, and
+    """``value`` with ``digits`` significant figures as a reader writes it: ``5.6 × 10¹⁴``, ``4.1 × 10⁻⁴`` (with
+    no-break spaces, so that a narrow table cell does not split it), and
     plainly (``2454``, ``0.42``) from 0.01 to 10 000, where a power of ten adds nothing; never ``5.6e+14``, which
     a table cell may break after the ``e`` on a narrow screen."""
     value = float(value)
@@ -51,7 +52,7 @@ def sci(value: float, digits: int = 2) -> str:
     if value == 0 or 0.01 <= abs(value) < 1e4:
         return f"{float(f'{value:.{digits}g}'):g}"  # rounded to the figures, then without an exponent
     mantissa, exponent = f"{value:.{digits - 1}e}".split("e")
-    return f"{mantissa} \u00d7 10{str(int(exponent)).translate(_SUPERSCRIPT)}"
+    return f"{mantissa}\u00a0\u00d7\u00a010{str(int(exponent)).translate(_SUPERSCRIPT)}"  # never broken
 
 
 def table_html(header, rows, css: str = "table", caption: str | None = None) -> str:

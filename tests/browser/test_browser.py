@@ -787,9 +787,11 @@ def test_the_physical_explorer_keeps_its_plot_in_view_on_a_phone(browser, site, 
             "        header: header ? header.getBoundingClientRect().bottom : 0};")
         handle = browser.execute_script("const b = arguments[0].getBoundingClientRect();"
                                         "return {top: b.top, bottom: b.bottom};", handles[-1])
-        # the header, where it stays on screen, is above the plot; the handle below the plot, on screen
-        assert max(plot["header"], 0) - 1 <= plot["top"] and plot["bottom"] <= plot["height"], plot
-        assert plot["bottom"] <= handle["top"] and handle["bottom"] <= plot["height"], (plot, handle)
+        # the header, where it stays on screen, is above the plot; the handle below the plot, on screen (within a
+        # pixel: the page scrolls by whole pixels and lays out in fractions, so an element scrolled to the end of the
+        # viewport may end 0.2 px beyond it)
+        assert max(plot["header"], 0) - 1 <= plot["top"] and plot["bottom"] <= plot["height"] + 1, plot
+        assert plot["bottom"] <= handle["top"] + 1 and handle["bottom"] <= plot["height"] + 1, (plot, handle)
         times = sorted(browser.execute_async_script(_REDRAW, "t", 5))
         line = (f"physical explorer, slider to redraw at {PHONE} px: median {times[2]:.0f} ms of "
                 f"{[round(t) for t in times]}")
@@ -803,9 +805,10 @@ def test_the_physical_explorer_keeps_its_plot_in_view_on_a_phone(browser, site, 
 
 
 def test_phones_get_the_narrow_figures(browser, site):
-    """At 412 px a figure with a narrow variant shows it (its panels stacked), and at 1280 px the figure itself, at
-    the column's width or its own: the sizes for which cartilage.site.figures sizes the text (tests/test_gallery.py)."""
-    from cartilage.site.figures import COLUMN_PX
+    """At 412 px a figure with a narrow variant shows it (its panels stacked), and at 1280 px the figure itself, each
+    at the column's width or its own: the widths for which cartilage.site.figures sizes the text (COLUMN_PX,
+    PHONE_COLUMN_PX; tests/test_gallery.py), measured here."""
+    from cartilage.site.figures import COLUMN_PX, PHONE_COLUMN_PX
 
     _open(browser, urljoin(site, "book/first-order.html"))
     wide = browser.execute_script(_FIGURE_TEXT)
@@ -817,8 +820,11 @@ def test_phones_get_the_narrow_figures(browser, site):
     try:
         _frames(browser, 3)
         narrow = browser.execute_script(_FIGURE_TEXT)
+        phone = browser.execute_script(
+            "return [...document.querySelectorAll('article figure img')].map(i => [i.naturalWidth, i.clientWidth]);")
     finally:
         browser.execute_cdp_cmd("Emulation.clearDeviceMetricsOverride", {})
+    assert all(abs(width - min(natural, PHONE_COLUMN_PX)) <= 1 for natural, width in phone), (PHONE_COLUMN_PX, phone)
     assert [n for _, n, _ in wide] == [False] * len(wide)
     stacked = dict((label, n) for label, n, _ in narrow)
     assert stacked["fig-first-order-coefficients"] and stacked["fig-eps-sensitivity"], narrow
