@@ -95,14 +95,14 @@ PRESETS = {
 #: (sagittal) and second (frontal) direction in metres (None: no traceable measure), and the source. Bony outlines,
 #: a little smaller than the cartilage they carry.
 SURFACES = {
-    "knee": ((0.0199, 0.01335), "the medial tibial plateau (39.8 x 26.7 mm on dry bone, Murlimanju et al.)"),
-    "OA knee": ((0.0199, 0.01335), "the medial tibial plateau (39.8 x 26.7 mm on dry bone, Murlimanju et al.)"),
+    "knee": ((0.0199, 0.01335), "the medial tibial plateau (39.8 × 26.7 mm on dry bone, Murlimanju et al.)"),
+    "OA knee": ((0.0199, 0.01335), "the medial tibial plateau (39.8 × 26.7 mm on dry bone, Murlimanju et al.)"),
     "hip": ((None, None), "the femoral head (radius 22-24 mm, Cho et al. 2015, Jamali et al. 2013)"),
     "ankle": ((None, 0.01395), "the talar dome (27.9 mm wide at its middle, Hayes et al. 2006)"),
 }
 #: what a preset takes without a source, said wherever it is shown
 ASSUMPTIONS = {
-    "knee": "the condyle's sagittal radius 39 mm is a^2/b of the 30 x 23 mm ellipse of the FARO-arm study (derived); "
+    "knee": "the condyle's sagittal radius 39 mm is a²/b of the 30 × 23 mm ellipse of the FARO-arm study (derived); "
             "the menisci, which take 70 % of the contact area in a real knee (Fukubayashi and Kurosawa 1980), are "
             "not modelled",
     "OA knee": "the osteoarthritic changes are applied to both layers; the permeability factor 3 is chosen inside the "
