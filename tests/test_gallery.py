@@ -1,17 +1,11 @@
 """The gallery (cartilage.site.gallery) against the chapters, and ``python -m cartilage figures`` on a subset."""
 
 import io
-import struct
 
 import pytest
 
 from cartilage import __main__ as cli
-from cartilage.site import gallery
-
-
-def _png_size(data: bytes):
-    assert data[:8] == b"\x89PNG\r\n\x1a\n"
-    return struct.unpack(">II", data[16:24])
+from cartilage.site import figures, gallery
 
 
 def test_entries_are_the_chapters_figures_made_by_the_same_functions():
@@ -43,8 +37,6 @@ def test_gallery_images_are_the_chapters_own(tmp_path):
 def _same_pixels(fig, stored: bytes) -> None:
     from matplotlib import image
 
-    from cartilage.site import figures
-
     now = image.imread(io.BytesIO(figures.png(fig)))  # the chapters' inline figures: 100 dpi, cropped
     before = image.imread(io.BytesIO(stored))
     assert now.shape == before.shape, "the figure changed size: run make notebooks if that is intended"
@@ -73,7 +65,6 @@ def test_every_figure_is_readable_in_the_column_and_on_a_phone(label):
     """Its smallest text is at least MIN_TEXT_PX (10 px) high in the chapter's column at 1280 px (COLUMN_PX, which
     the browser test measures), and at least MIN_PHONE_TEXT_PX (8 px) in a phone's column (PHONE_COLUMN_PX, at a
     412 px window), where the book shows the narrow variant if the figure has one."""
-    from cartilage.site import figures
 
     fig = gallery.make(label)
     assert figures.smallest_text_px(fig) >= figures.MIN_TEXT_PX, "text too small at reading size: narrow the figure"
@@ -88,7 +79,6 @@ def test_smallest_text_scales_with_the_image_as_stored():
     from matplotlib.figure import Figure
     from matplotlib.lines import Line2D
 
-    from cartilage.site import figures
 
     fig = Figure(figsize=(10.0, 2.0))
     fig.add_artist(Line2D([0.0, 1.0], [0.5, 0.5]))  # across the whole figure: the crop keeps its width
@@ -105,7 +95,6 @@ def test_a_figure_shows_its_narrow_variant_below_the_switch():
     import base64
     import re
 
-    from cartilage.site import figures
 
     fig = gallery.make("fig-approach")
     page = fig._repr_html_()
@@ -128,9 +117,9 @@ def test_command_makes_png_and_pdf_of_a_subset(tmp_path, capsys):
     for label in labels:
         stem = label.removeprefix("fig-")
         assert (tmp_path / f"{stem}.pdf").read_bytes()[:5] == b"%PDF-"
-        width, height = _png_size((tmp_path / f"{stem}.png").read_bytes())
+        width, height = figures.png_size((tmp_path / f"{stem}.png").read_bytes())
         # the same figure size as the chapter's stored image (a different function or size would change it)
-        w0, h0 = _png_size(gallery.stored_png(label))
+        w0, h0 = figures.png_size(gallery.stored_png(label))
         assert width / height == pytest.approx(w0 / h0, rel=0.02)
 
 

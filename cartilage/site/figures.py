@@ -82,6 +82,8 @@ MIN_TEXT_PX = 10.0
 PHONE_COLUMN_PX = 364
 MIN_PHONE_TEXT_PX = 8.0
 NARROW_BELOW_PX = 640
+#: the media query of a narrow variant's <source> (the chapters' and the gallery's): windows below NARROW_BELOW_PX
+NARROW_MEDIA = f"(max-width: {NARROW_BELOW_PX - 0.02}px)"
 NARROW_WIDTH = 5.2
 #: the resolution of the book's images (the chapters' inline figures): 100 pixels per inch, a point is 100/72 px
 DPI = 100
@@ -155,7 +157,7 @@ def picture(fig) -> str:
     if fig.narrow_variant is not None:
         narrow = fig.narrow_variant()
         attributes += f' data-text-px-narrow="{text_height(narrow):.2f}"'
-        source = f'<source media="(max-width: {NARROW_BELOW_PX - 0.02}px)" srcset="{data(png(narrow))}">'
+        source = f'<source media="{NARROW_MEDIA}" srcset="{data(png(narrow))}">'
     return f'<picture class="book-figure">{source}<img src="{data(wide)}" alt="" {attributes}></picture>'
 
 

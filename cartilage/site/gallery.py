@@ -301,15 +301,15 @@ def page_text(book=None) -> str:
 
 def _picture(e: Entry, book=None) -> str:
     """The gallery's image of an entry: the chapter's stored figure, and on a phone its narrow variant if it has one
-    (the window width at which the chapters switch, :data:`cartilage.site.figures.NARROW_BELOW_PX`)."""
+    (the window width at which the chapters switch, :data:`cartilage.site.figures.NARROW_MEDIA`)."""
     import html
 
-    from .figures import NARROW_BELOW_PX
+    from .figures import NARROW_MEDIA
 
     img = f'<img src="{IMAGES}/{e.label}.png" alt="{html.escape(e.label)}" class="gallery-figure">'
     if stored_narrow_png(e.label, book) is None:
         return img
-    return (f'<picture><source media="(max-width: {NARROW_BELOW_PX - 0.02}px)" srcset="{IMAGES}/{e.label}-narrow.png">'
+    return (f'<picture><source media="{NARROW_MEDIA}" srcset="{IMAGES}/{e.label}-narrow.png">'
             f"{img}</picture>")
 
 
